@@ -1,7 +1,8 @@
 # libejecta_core: particles, registry and plugin loader, parameters and units, scenarios,
 # scheduler, I/O bus. The `ejecta` CLI sits on top.
 file(GLOB EJECTA_CORE_SOURCES CONFIGURE_DEPENDS
-  "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp")
+  "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/src/verification/*.cpp")
 add_library(ejecta_core SHARED ${EJECTA_CORE_SOURCES})
 set_target_properties(ejecta_core PROPERTIES OUTPUT_NAME ejecta_core
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")

@@ -29,7 +29,7 @@ const char* selector_key(const std::string& kind) {
   if (kind == "placer") return "bodies.NAME.placer";
   if (kind == "timestep") return "timestep.NAME";
   if (kind == "analysis") return "analysis.NAME";
-  if (kind == "kernel") return "physics.hydro.kernel (the SPH hydro, in a coming release)";
+  if (kind == "kernel") return "physics.hydro.kernel";
   return "";
 }
 }  // namespace

@@ -31,7 +31,10 @@ std::string format_real(double v) {
   return std::string(buf, end);
 }
 
-double BodySpec::mass() const { return density * 4.0 / 3.0 * sdk::constants::pi * radius * radius * radius; }
+double BodySpec::volume() const {
+  if (shape == sdk::BodyShape::box) return size.prod();
+  return 4.0 / 3.0 * sdk::constants::pi * radius * radius * radius;
+}
 
 namespace {
 
@@ -51,6 +54,7 @@ struct Ctx {
   ProblemList problems;
   std::vector<Override> overrides;
   const sdk::UnitTable* units = nullptr;
+  PluginLoader* loader = nullptr;  // for parameters that name components
 
   SourceLocation where(const YAML::Node& n, const std::string& path) const {
     for (const auto& o : overrides)
@@ -223,6 +227,10 @@ struct SchemaPart {
 
 // Validates the keys of one map against one or more schemas. `reserved` keys are the caller's
 // (a selector such as `solver`). Appends resolved values to `out` in declaration order.
+const RegistryEntry* find_component(Ctx& c, PluginLoader& loader, const YAML::Node& at,
+                                    const std::string& path, const std::string& kind,
+                                    const std::string& name);
+
 std::vector<sdk::Parameters> resolve_map(Ctx& c, const YAML::Node& map, const std::string& path,
                                          const std::vector<SchemaPart>& parts,
                                          const std::vector<std::string>& reserved, YAML::Node& out,
@@ -254,6 +262,9 @@ std::vector<sdk::Parameters> resolve_map(Ctx& c, const YAML::Node& map, const st
       if (v.IsDefined() && !v.IsNull()) {
         if (auto conv = convert(c, v, p, s)) value = *conv;
         else value = s.default_value;  // the problem is recorded; the default lets the other checks go on
+        if (!s.component_kind.empty() && c.loader && std::holds_alternative<std::string>(value) &&
+            !find_component(c, *c.loader, v, p, s.component_kind, std::get<std::string>(value)))
+          value = s.default_value;
       } else if (s.is_required) {
         c.error(map, path, "missing required key '" + s.name + "' in " + (path.empty() ? "the scenario" : path) +
                                " (" + s.doc + ")");
@@ -379,6 +390,7 @@ Scenario load_scenario_text(const std::string& text, const std::string& display_
                             const ScenarioOptions& options, PluginLoader& loader) {
   Ctx c;
   c.file = display_name;
+  c.loader = &loader;
   c.problems.add_source(display_name, text);
   YAML::Node root;
   try {
@@ -398,7 +410,7 @@ Scenario load_scenario_text(const std::string& text, const std::string& display_
   YAML::Node out(YAML::NodeType::Map);
 
   // Top level: the core keys plus the sections.
-  const std::vector<std::string> sections{"materials", "bodies", "physics", "timestep", "run", "output", "analysis"};
+  const std::vector<std::string> sections{"domain", "materials", "bodies", "physics", "timestep", "run", "output", "analysis"};
   {
     YAML::Node top_out(YAML::NodeType::Map);
     auto p = resolve_map(c, root, "", {{"(top level)", &section("(top level)").schema}}, sections, top_out);
@@ -416,6 +428,33 @@ Scenario load_scenario_text(const std::string& text, const std::string& display_
       fs::path dir(*it);
       loader.add_search_path(dir.is_absolute() ? dir : base / dir, /*front=*/true);
     }
+  }
+
+  // Domain: open space, or a box periodic along some axes.
+  {
+    YAML::Node d_out(YAML::NodeType::Map);
+    const YAML::Node dom = root["domain"];
+    auto p = resolve_map(c, dom, "domain", {{"domain", &section("domain").schema}}, {}, d_out)[0];
+    const std::string axes = p.string("periodic");
+    if (axes != "none") {
+      const bool has_lo = p.has("lower"), has_hi = p.has("upper");
+      if (!has_lo || !has_hi)
+        c.error(dom, "domain", std::string("domain: a periodic box needs ") + (!has_lo ? "'lower'" : "") +
+                                   (!has_lo && !has_hi ? " and " : "") + (!has_hi ? "'upper'" : "") +
+                                   " (its corners, e.g. lower: [-1 m, -0.05 m, -0.05 m], upper: [1 m, 0.05 m, 0.05 m])");
+      else {
+        const Eigen::Vector3d lo = p.vec3("lower"), hi = p.vec3("upper");
+        for (int k = 0; k < 3; ++k) {
+          s.domain.periodic[k] = axes.find("xyz"[k]) != std::string::npos;
+          s.domain.lower[k] = lo[k];
+          s.domain.upper[k] = hi[k];
+          if (s.domain.periodic[k] && !(hi[k] > lo[k]))
+            c.error(dom["upper"], "domain.upper", std::string("domain.upper: along ") + "xyz"[k] + " the box must have upper > lower, got " +
+                                                     format_real(lo[k]) + " m to " + format_real(hi[k]) + " m");
+        }
+      }
+    }
+    if (dom.IsDefined()) out["domain"] = d_out;
   }
 
   // Materials: an EOS chosen by `eos`, its parameters inline.
@@ -480,10 +519,40 @@ Scenario load_scenario_text(const std::string& text, const std::string& display_
       auto p = resolve_map(c, b, path, parts, {}, b_out, pe != nullptr || !placer.IsDefined());
       BodySpec body;
       body.name = name;
+      body.shape = p[0].string("shape") == "box" ? sdk::BodyShape::box : sdk::BodyShape::sphere;
       body.radius = p[0].has("radius") ? p[0].real("radius") : 0.0;
+      if (p[0].has("size")) body.size = p[0].vec3("size");
+      if (b.IsMap()) {
+        // Given in the file (even with a bad value, already reported), not only converted.
+        auto given = [&](const char* key) { return b[key].IsDefined() && !b[key].IsNull(); };
+        const bool has_radius = given("radius"), has_size = given("size");
+        if (body.shape == sdk::BodyShape::sphere && !has_radius)
+          c.error(b, path, "missing required key 'radius' in " + path + " (the radius of a sphere body" +
+                               (has_size ? "; `size` is for `shape: box`" : "") + ")");
+        if (body.shape == sdk::BodyShape::sphere && has_size)
+          c.error(b["size"], path + ".size", path + ".size: only a box has edge lengths; add `shape: box`, or remove `size`" +
+                                                 std::string(has_radius ? "" : " and give `radius`"));
+        if (body.shape == sdk::BodyShape::box && !has_size)
+          c.error(b, path, "missing required key 'size' in " + path + " (the edge lengths of a box: [1 m, 0.1 m, 0.1 m])");
+        if (body.shape == sdk::BodyShape::box && has_radius)
+          c.error(b["radius"], path + ".radius", path + ".radius: a box body has `size`, not `radius`");
+        if (p[0].has("size"))
+          for (int k = 0; k < 3; ++k)
+            if (!(body.size[k] > 0))
+              c.error(b["size"], path + ".size", path + ".size: every edge must be > 0, got " + format_real(body.size[k]) +
+                                                     " m for edge " + "xyz"[k]);
+      }
       body.position = p[0].vec3("position");
       body.velocity = p[0].vec3("velocity");
       body.internal_energy = p[0].real("internal_energy");
+      body.blast_energy = p[0].real("blast_energy");
+      body.blast_radius = p[0].has("blast_radius") ? p[0].real("blast_radius") : 0.0;
+      const YAML::Node phys = root["physics"];
+      const bool hydro_scene = phys.IsMap() && phys["hydro"].IsDefined() && !phys["hydro"].IsNull();
+      if (b.IsMap() && hydro_scene && !p[0].has("material"))
+        c.error(b, path, path + ": a scene with physics.hydro needs a 'material' for every body (its equation of state)");
+      if (b.IsMap() && !hydro_scene && body.blast_energy > 0)
+        c.error(b["blast_energy"], path + ".blast_energy", path + ".blast_energy: a blast heats the gas, so it needs physics.hydro");
       body.seed = static_cast<std::uint64_t>(p[0].integer("seed"));
       body.nodes_across = p[0].has("nodes_across") ? p[0].integer("nodes_across") : 0;
       body.count = p[0].has("count") ? p[0].integer("count") : 0;
@@ -524,7 +593,7 @@ Scenario load_scenario_text(const std::string& text, const std::string& display_
   // Scene units from the most massive body: t_grav = (G rho)^-1/2 (seed A1), and the free-fall
   // time of a uniform sphere, t_ff = sqrt(3 pi / (32 G rho)).
   for (std::size_t i = 0; i < s.bodies.size(); ++i)
-    if (s.bodies[i].density > 0 && s.bodies[i].radius > 0 &&
+    if (s.bodies[i].density > 0 && s.bodies[i].volume() > 0 &&
         (s.reference_body < 0 || s.bodies[i].mass() > s.bodies[s.reference_body].mass()))
       s.reference_body = static_cast<int>(i);
   if (s.reference_body >= 0) {
@@ -558,8 +627,15 @@ Scenario load_scenario_text(const std::string& text, const std::string& display_
       if (!e) continue;
       YAML::Node k_out(YAML::NodeType::Map);
       k_out["solver"] = solver.Scalar();
-      ComponentChoice choice{kind, e->info.name,
-                             resolve_map(c, n, path, {{qualified(kind, e->info.name), &e->info.schema}}, {"solver"}, k_out)[0]};
+      std::vector<SchemaPart> parts;
+      if (kind == "hydro") parts.push_back({"physics.hydro", &section("physics.hydro").schema});
+      parts.push_back({qualified(kind, e->info.name), &e->info.schema});
+      auto p = resolve_map(c, n, path, parts, {"solver"}, k_out);
+      if (kind == "hydro") s.hydro_kernel = p[0].string("kernel");
+      ComponentChoice choice{kind, e->info.name, p.back()};
+      if (kind == "gravity" && s.domain.any_periodic())
+        c.error(solver, path + ".solver", path + ".solver: self-gravity in a periodic domain is not supported (no Ewald sums); "
+                                                   "remove physics.gravity or set domain.periodic: none");
       (kind == "gravity" ? s.gravity : s.hydro) = choice;
       phys_out[kind] = k_out;
     }

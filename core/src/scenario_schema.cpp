@@ -15,12 +15,24 @@ const std::vector<CoreSection>& core_sections() {
       p.integer("schema_version", "Version of the scenario format; this ejecta reads 1").required().range(1, 1);
       p.string_list("plugin_paths", "Extra folders to search for plugin libraries (relative to the scenario file); searched first")
           .def(std::vector<std::string>{});
-      s.push_back({"(top level)", "Sections: schema_version, plugin_paths, materials, bodies, physics, timestep, run, output, analysis.", p});
+      s.push_back({"(top level)", "Sections: schema_version, plugin_paths, domain, materials, bodies, physics, timestep, run, output, analysis.", p});
+    }
+    {
+      ParameterSchema p;
+      p.choice("periodic", {"none", "x", "y", "z", "xy", "xz", "yz", "xyz"},
+               "Axes along which the box from `lower` to `upper` is periodic; none: open space (impacts)")
+          .def(std::string{"none"});
+      p.vec3("lower", dim::length, "Lower corner of the periodic box");
+      p.vec3("upper", dim::length, "Upper corner of the periodic box");
+      s.push_back({"domain", "Open space by default; a box periodic along some axes for verification problems (no self-gravity there).", p});
     }
     {
       ParameterSchema p;
       p.string("material", "Name of the body's material (a key of `materials`); optional for gravity-only scenes");
-      p.real("radius", dim::length, "Radius of the body").required().positive();
+      p.choice("shape", {"sphere", "box"}, "A sphere of `radius` (moons) or a box of edge lengths `size` (verification problems)")
+          .def(std::string{"sphere"});
+      p.real("radius", dim::length, "Radius of the body (a sphere)").positive();
+      p.vec3("size", dim::length, "Edge lengths of the body (a box), centred on `position`");
       p.string("placer", "Node placer that fills the sphere (a placer component: `ejecta plugins`)").required();
       p.integer("nodes_across", "Nodes along a diameter (give this or `count`)").min(2);
       p.integer("count", "Approximate number of nodes (give this or `nodes_across`)").min(1);
@@ -28,8 +40,16 @@ const std::vector<CoreSection>& core_sections() {
       p.vec3("position", dim::length, "Position of the body's centre").def(Eigen::Vector3d::Zero().eval());
       p.vec3("velocity", dim::speed, "Velocity of the body").def(Eigen::Vector3d::Zero().eval());
       p.real("internal_energy", dim::specific_energy, "Initial specific internal energy (hydro scenes)").def(0.0).min(0.0);
+      p.real("blast_energy", dim::energy, "Energy added as internal energy to the nodes within `blast_radius` of the body's centre, "
+             "shared by mass (a point explosion: the Sedov-Taylor problem)").def(0.0).min(0.0);
+      p.real("blast_radius", dim::length, "Radius of the region that receives `blast_energy`; unset: the one node nearest the centre").positive();
       p.integer("seed", "Seed for placers that draw random numbers").def(std::int64_t{0}).min(0);
       s.push_back({"bodies.NAME", "One entry per body; the placer's own parameters sit beside these keys.", p});
+    }
+    {
+      ParameterSchema p;
+      p.string("kernel", "SPH smoothing kernel (a kernel component: `ejecta plugins`)").def(std::string{"cubic-spline"}).names("kernel");
+      s.push_back({"physics.hydro", "Beside `solver:` and these keys sit the hydro solver's own parameters.", p});
     }
     {
       ParameterSchema p;

@@ -80,6 +80,17 @@ void Scheduler::check_finite(const sdk::StepInfo& now) const {
         throw sdk::RuntimeError(msg.str());
       }
   }
+  if (sdk::Hydro* hydro = sim_.hydro())
+    for (const auto& e : hydro->evolved_fields()) {
+      const auto f = store.real(e.value);
+      for (std::size_t i = 0; i < f.size(); ++i)
+        if (!std::isfinite(f[i])) {
+          std::ostringstream msg;
+          msg << "non-finite " << e.value << " of particle " << ids[i] << " (index " << i << ") at step " << now.step
+              << ", t = " << num(now.time) << " s: " << f[i] << "; the last good snapshot is kept";
+          throw sdk::RuntimeError(msg.str());
+        }
+    }
 }
 
 io::CheckpointState Scheduler::state(const sdk::StepInfo& now) const {
@@ -186,6 +197,22 @@ RunResult Scheduler::run(const std::optional<fs::path>& restart) {
   auto v = store.vec3(field::velocity.name);
   auto a = store.vec3(field::acceleration.name);
   const std::size_t n = store.size();
+  // Scalars the hydro evolves (u; rho with the continuity equation), kicked and predicted with
+  // the velocities: `half` holds each at the half step between the two kicks.
+  struct Evolved {
+    double* value;
+    const double* rate;
+    std::vector<double> half;
+  };
+  std::vector<Evolved> evolved;
+  sdk::Hydro* hydro = sim_.hydro();
+  if (hydro)
+    for (const auto& e : hydro->evolved_fields())
+      evolved.push_back({store.real(e.value).data(), store.real(e.rate).data(), std::vector<double>(n)});
+  const sdk::Domain domain = sim_.scene().domain;
+  // XSPH: positions drift with v + dv, dv from the hydro solver.
+  sdk::Vec3Span drift_extra;
+  if (hydro && !hydro->drift_velocity().empty()) drift_extra = store.vec3(hydro->drift_velocity());
   while (true) {
     if (now.time >= end_time_) { reason = "end_time"; break; }
     if (now.step >= max_steps_) { reason = "max_steps"; break; }
@@ -206,6 +233,33 @@ RunResult Scheduler::run(const std::optional<fs::path>& restart) {
         x.y[i] += dt * v.y[i];
         x.z[i] += dt * v.z[i];
       }
+      if (drift_extra.x) {
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+          x.x[i] += dt * drift_extra.x[i];
+          x.y[i] += dt * drift_extra.y[i];
+          x.z[i] += dt * drift_extra.z[i];
+        }
+      }
+      if (domain.any_periodic()) {
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+          x.x[i] = domain.wrap(x.x[i], 0);
+          x.y[i] = domain.wrap(x.y[i], 1);
+          x.z[i] = domain.wrap(x.z[i], 2);
+        }
+      }
+      for (auto& e : evolved) {
+        double* f = e.value;
+        const double* r = e.rate;
+        double* h = e.half.data();
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {  // half kick, then the value predicted to t + dt
+          h[i] = f[i] + half * r[i];
+          f[i] = h[i] + half * r[i];
+        }
+      }
+      if (hydro) hydro->constrain(store);
     }
     const double t_new = vote.by == "end_time" ? end_time_
                          : vote.by == "output" ? static_cast<double>(snapshot_tick_) * snapshot_every_
@@ -220,6 +274,14 @@ RunResult Scheduler::run(const std::optional<fs::path>& restart) {
         v.y[i] += half * a.y[i];
         v.z[i] += half * a.z[i];
       }
+      for (auto& e : evolved) {
+        double* f = e.value;
+        const double* r = e.rate;
+        const double* h = e.half.data();
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) f[i] = h[i] + half * r[i];
+      }
+      if (hydro) hydro->constrain(store);
     }
     now = next;
     check_finite(now);

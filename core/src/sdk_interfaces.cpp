@@ -8,6 +8,7 @@ RuntimeError::~RuntimeError() = default;
 Component::~Component() = default;
 Gravity::~Gravity() = default;
 Kernel::~Kernel() = default;
+Hydro::~Hydro() = default;
 TimestepCriterion::~TimestepCriterion() = default;
 Placer::~Placer() = default;
 Eos::~Eos() = default;

@@ -42,8 +42,20 @@ Simulation::Simulation(Scenario scenario, PluginLoader& loader)
     gravity_->declare_fields(store_);
     used_.push_back(used(reg, "gravity", scenario_.gravity->name));
   }
-  if (scenario_.hydro)
-    throw sdk::InputError("physics.hydro: hydrodynamics is not available in this version of ejecta yet");
+  if (scenario_.hydro) {
+    loader_.ensure("kernel", scenario_.hydro_kernel);
+    auto kernel = reg.create<sdk::Kernel>(scenario_.hydro_kernel, sdk::Parameters{});
+    used_.push_back(used(reg, "kernel", scenario_.hydro_kernel));
+    hydro_ = reg.create<sdk::Hydro>(scenario_.hydro->name, scenario_.hydro->params);
+    sdk::HydroBindings bind{kernel->table(), {}, {}};
+    for (const auto& m : scenario_.materials) {
+      bind.eos.push_back(m.eos_instance);
+      bind.material_names.push_back(m.name);
+    }
+    hydro_->bind(std::move(bind));
+    hydro_->declare_fields(store_);
+    used_.push_back(used(reg, "hydro", scenario_.hydro->name));
+  }
   for (const auto& c : scenario_.timestep_criteria) {
     auto crit = reg.create<sdk::TimestepCriterion>(c.name, c.params);
     crit->declare_fields(store_);
@@ -62,6 +74,7 @@ Simulation::Simulation(Scenario scenario, PluginLoader& loader)
   }
 
   scene_.end_time = scenario_.run.real("end_time");
+  scene_.domain = scenario_.domain;
   for (const auto& b : scenario_.bodies) scene_.total_mass += b.mass();
   if (scenario_.reference_body >= 0) {
     const BodySpec& ref = scenario_.bodies[scenario_.reference_body];
@@ -79,7 +92,13 @@ void Simulation::build_initial_conditions() {
   scene_.spacing = std::numeric_limits<double>::infinity();
   for (std::size_t b = 0; b < scenario_.bodies.size(); ++b) {
     const BodySpec& body = scenario_.bodies[b];
-    sdk::PlacementRequest req{body.radius, body.count, body.nodes_across, body.seed};
+    sdk::PlacementRequest req;
+    req.radius = body.radius;
+    req.shape = body.shape;
+    req.size = body.size;
+    req.count = body.count;
+    req.nodes_across = body.nodes_across;
+    req.seed = body.seed;
     placements.push_back(placers_[b]->place(req));
     if (placements.back().positions.empty())
       throw sdk::InputError("bodies." + body.name + ": placer '" + body.placer.name + "' placed no nodes");
@@ -93,13 +112,16 @@ void Simulation::build_initial_conditions() {
   auto id = store_.integer(field::id.name);
   auto body_id = store_.integer(field::body.name);
   const bool has_material = store_.has(field::material.name);
+  const bool has_density = store_.has(field::density.name);
   std::size_t i = 0;
   for (std::size_t b = 0; b < scenario_.bodies.size(); ++b) {
     const BodySpec& body = scenario_.bodies[b];
     const auto& pos = placements[b].positions;
     const double node_mass = body.mass() / static_cast<double>(pos.size());
+    const sdk::Domain& dom = scenario_.domain;
     for (const auto& p : pos) {
-      x.set(i, p + body.position);
+      const Eigen::Vector3d at = p + body.position;
+      x.set(i, {dom.wrap(at.x(), 0), dom.wrap(at.y(), 1), dom.wrap(at.z(), 2)});
       v.set(i, body.velocity);
       m[i] = node_mass;
       id[i] = static_cast<std::int64_t>(i) + 1;  // stable: body order, then placer order
@@ -108,11 +130,45 @@ void Simulation::build_initial_conditions() {
         store_.integer(field::material.name)[i] = body.material;
         store_.real(field::internal_energy.name)[i] = body.internal_energy;
       }
+      if (has_density) store_.real(field::density.name)[i] = body.density;
       ++i;
     }
+    if (body.blast_energy > 0) deposit_blast(body, i - pos.size(), i);
     sdk::log::info("body " + body.name + ": " + std::to_string(pos.size()) + " nodes (" + body.placer.name +
                    "), node spacing " + std::to_string(placements[b].spacing) + " m");
   }
+}
+
+// The Sedov-Taylor point explosion: blast_energy shared by mass among the body's nodes within
+// blast_radius of its centre (or given to the node nearest the centre), as internal energy.
+void Simulation::deposit_blast(const BodySpec& body, std::size_t first, std::size_t end) {
+  auto x = store_.vec3(field::position.name);
+  auto m = store_.real(field::mass.name);
+  auto u = store_.real(field::internal_energy.name);
+  const sdk::Domain& dom = scenario_.domain;
+  auto dist2 = [&](std::size_t i) {
+    double dx = x.x[i] - body.position.x(), dy = x.y[i] - body.position.y(), dz = x.z[i] - body.position.z();
+    dom.nearest_image(dx, dy, dz);
+    return dx * dx + dy * dy + dz * dz;
+  };
+  std::vector<std::size_t> hot;
+  if (body.blast_radius > 0) {
+    for (std::size_t i = first; i < end; ++i)
+      if (dist2(i) <= body.blast_radius * body.blast_radius) hot.push_back(i);
+  } else {
+    std::size_t best = first;
+    for (std::size_t i = first; i < end; ++i)
+      if (dist2(i) < dist2(best)) best = i;
+    hot.push_back(best);
+  }
+  if (hot.empty())
+    throw sdk::InputError("bodies." + body.name + ".blast_radius: no node lies within " + format_real(body.blast_radius) +
+                          " m of the body's centre; raise it above the node spacing or leave it unset");
+  double mass = 0;
+  for (std::size_t i : hot) mass += m[i];
+  for (std::size_t i : hot) u[i] += body.blast_energy / mass;
+  sdk::log::info("body " + body.name + ": blast of " + format_real(body.blast_energy) + " J in " +
+                 std::to_string(hot.size()) + " nodes");
 }
 
 void Simulation::setup_components() {
@@ -120,6 +176,10 @@ void Simulation::setup_components() {
   for (auto& mat : scenario_.materials)
     if (mat.eos_instance) mat.eos_instance->setup(store_, scene_);
   if (gravity_) gravity_->setup(store_, scene_);
+  if (hydro_) {
+    hydro_->setup(store_, scene_);
+    hydro_->constrain(store_);
+  }
   for (auto& c : criteria_) c.criterion->setup(store_, scene_);
   for (auto& a : analyses_) a.pass->setup(store_, scene_);
 }
@@ -132,6 +192,10 @@ void Simulation::compute_rates(const sdk::StepInfo& step) {
   if (gravity_) {
     PhaseTimer timer(timings_, "gravity");
     gravity_->compute(store_, step);
+  }
+  if (hydro_) {
+    PhaseTimer timer(timings_, "hydro");
+    hydro_->compute(store_, step);
   }
 }
 
@@ -160,6 +224,7 @@ Totals Simulation::totals() const {
 }
 
 double Simulation::length_scale() const {
+  if (hydro_) return hydro_->smoothing_length();
   if (gravity_) return gravity_->softening_length();
   return scene_.spacing;
 }
@@ -170,6 +235,7 @@ std::vector<std::string> Simulation::approximations() const {
     if (auto a = c.approximations(); !a.empty()) out.push_back(what + ": " + a);
   };
   if (gravity_) add("gravity." + scenario_.gravity->name, *gravity_);
+  if (hydro_) add("hydro." + scenario_.hydro->name, *hydro_);
   for (const auto& c : criteria_) add("timestep." + c.name, *c.criterion);
   return out;
 }

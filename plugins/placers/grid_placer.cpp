@@ -7,6 +7,7 @@
 
 #include "ejecta/sdk/constants.hpp"
 #include "ejecta/sdk/error.hpp"
+#include "ejecta/sdk/log.hpp"
 #include "placer_common.hpp"
 
 namespace ejecta::plugins::placers {
@@ -93,12 +94,50 @@ Lattice closest_lattice(std::int64_t target, Parity p) {
   return best;
 }
 
+// A box: a cell-centred lattice, n_k nodes along edge k at -L_k/2 + (i + 1/2) L_k / n_k. Side
+// by side, boxes tile space and wrap around periodic boundaries without a seam. The spacing
+// is L_x / nodes_across (or (V / count)^{1/3}); each edge holds the whole number of nodes
+// nearest to L_k / d, so an edge that is not a multiple of d gets a slightly different
+// spacing along it (logged when over 1 %).
+sdk::Placement place_box(const sdk::PlacementRequest& request) {
+  const Eigen::Vector3d L = request.size;
+  const double volume = L.prod();
+  const double d = request.nodes_across > 0 ? L.x() / static_cast<double>(request.nodes_across)
+                                            : std::cbrt(volume / static_cast<double>(request.count));
+  std::int64_t n[3];
+  double total = 1;
+  for (int k = 0; k < 3; ++k) {
+    n[k] = std::max<std::int64_t>(1, std::llround(L[k] / d));
+    total *= static_cast<double>(n[k]);
+  }
+  if (total > kMaxNodes)
+    throw sdk::InputError(std::string(kLabel) + ": the box would hold more than 1e9 nodes");
+  for (int k = 0; k < 3; ++k) {
+    const double dk = L[k] / static_cast<double>(n[k]);
+    if (std::abs(dk / d - 1.0) > 0.01)
+      sdk::log::warn(std::string(kLabel) + ": box edge " + std::to_string(k) + " (" + std::to_string(L[k]) +
+                     " m) is not a multiple of the spacing " + std::to_string(d) + " m; its nodes are " +
+                     std::to_string(dk) + " m apart");
+  }
+  sdk::Placement out;
+  out.spacing = std::cbrt(volume / total);
+  out.positions.reserve(static_cast<std::size_t>(total));
+  auto coord = [&](int k, std::int64_t i) {
+    return (static_cast<double>(2 * i + 1 - n[k]) * 0.5) * (L[k] / static_cast<double>(n[k]));
+  };
+  for (std::int64_t i = 0; i < n[0]; ++i)
+    for (std::int64_t j = 0; j < n[1]; ++j)
+      for (std::int64_t k = 0; k < n[2]; ++k) out.positions.emplace_back(coord(0, i), coord(1, j), coord(2, k));
+  return out;
+}
+
 }  // namespace
 
 sdk::ParameterSchema GridPlacer::schema() { return {}; }
 
 sdk::Placement GridPlacer::place(const sdk::PlacementRequest& request) const {
   validate_request(request, kLabel);
+  if (request.shape == sdk::BodyShape::box) return place_box(request);
   const double R = request.radius;
 
   Lattice lattice;

@@ -22,6 +22,7 @@ class GridPlacer final : public sdk::Placer {
   // about the origin, only nodes with |x| <= R are kept (never one exactly on the surface), and
   // the centre of mass is put at the origin. Placement::spacing = d, the nearest-neighbour
   // distance. Deterministic: the same request gives the same nodes in the same order.
+  // A box body gets a cell-centred lattice filling the box (which tiles periodic domains).
   sdk::Placement place(const sdk::PlacementRequest& request) const override;
 };
 

@@ -10,7 +10,15 @@ namespace ejecta::plugins::placers {
 
 void validate_request(const sdk::PlacementRequest& request, std::string_view placer) {
   const std::string who(placer);
-  if (!(std::isfinite(request.radius) && request.radius > 0.0)) {
+  if (request.shape == sdk::BodyShape::box) {
+    for (int k = 0; k < 3; ++k)
+      if (!(std::isfinite(request.size[k]) && request.size[k] > 0.0)) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.6g", request.size[k]);
+        throw sdk::InputError(who + ": every edge of a box body must be a finite length > 0, got size[" +
+                              std::to_string(k) + "] = " + buf + " m");
+      }
+  } else if (!(std::isfinite(request.radius) && request.radius > 0.0)) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.6g", request.radius);
     throw sdk::InputError(who + ": the body's radius must be a finite length > 0, got " + buf +

@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <cmath>
 #include <random>
 #include <set>
+#include <string>
 
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/neighbours.hpp"
@@ -52,6 +54,99 @@ void expect_same(const NeighbourList& list, const std::vector<std::set<std::uint
     total += static_cast<std::int64_t>(ref[i].size());
   }
   EXPECT_EQ(list.pairs(), total);
+}
+
+// ---- periodic boxes ----------------------------------------------------------------------------
+
+// Particles uniform in the box [lower, upper) of `d` (along every axis, periodic or not), with
+// radii in [r_lo, r_hi), plus four on the faces: at lower, and just below upper, where a search
+// must wrap to find the neighbour on the far side.
+Cloud make_box_cloud(std::size_t n, std::uint64_t seed, const Domain& d, double r_lo, double r_hi) {
+  Cloud c;
+  c.store.declare(field::position);
+  c.store.resize(n);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> r(r_lo, r_hi);
+  std::uniform_real_distribution<double> u[3] = {std::uniform_real_distribution<double>(d.lower[0], d.upper[0]),
+                                                 std::uniform_real_distribution<double>(d.lower[1], d.upper[1]),
+                                                 std::uniform_real_distribution<double>(d.lower[2], d.upper[2])};
+  auto x = c.store.vec3("position");
+  for (std::size_t i = 0; i < n; ++i) {
+    x.set(i, {u[0](rng), u[1](rng), u[2](rng)});
+    c.radius.push_back(r(rng));
+  }
+  const auto below = [](double up, double lo) { return std::nextafter(up, lo); };
+  x.set(0, {d.lower[0], d.lower[1], d.lower[2]});
+  x.set(1, {below(d.upper[0], d.lower[0]), below(d.upper[1], d.lower[1]), below(d.upper[2], d.lower[2])});
+  x.set(2, {d.lower[0], below(d.upper[1], d.lower[1]), d.lower[2]});
+  x.set(3, {below(d.upper[0], d.lower[0]), d.lower[1], below(d.upper[2], d.lower[2])});
+  return c;
+}
+
+// Brute force O(n^2) with the nearest image along periodic axes, computed independently of
+// Domain::nearest_image: the smallest of |dx|, |dx - L|, |dx + L|.
+std::vector<std::set<std::uint32_t>> brute_periodic(ConstVec3Span x, const std::vector<double>& r, bool symmetric,
+                                                    const Domain& d) {
+  std::vector<std::set<std::uint32_t>> out(x.n);
+  for (std::size_t i = 0; i < x.n; ++i)
+    for (std::size_t j = 0; j < x.n; ++j) {
+      if (i == j) continue;
+      double r2 = 0;
+      for (int k = 0; k < 3; ++k) {
+        double dx = std::abs(x[j][k] - x[i][k]);
+        if (d.periodic[k]) dx = std::min({dx, std::abs(dx - d.length(k)), std::abs(dx + d.length(k))});
+        r2 += dx * dx;
+      }
+      const double h = symmetric ? std::max(r[i], r[j]) : r[i];
+      if (r2 < h * h) out[i].insert(static_cast<std::uint32_t>(j));
+    }
+  return out;
+}
+
+Domain box(bool px, bool py, bool pz, Eigen::Vector3d lower, Eigen::Vector3d upper) {
+  Domain d;
+  d.periodic[0] = px;
+  d.periodic[1] = py;
+  d.periodic[2] = pz;
+  for (int k = 0; k < 3; ++k) d.lower[k] = lower[k], d.upper[k] = upper[k];
+  return d;
+}
+
+// gather() and symmetric() against brute force; also checks that some pairs do cross the box
+// faces (the test would prove little otherwise).
+void expect_periodic_search_exact(const Cloud& c, double cell, const Domain& d) {
+  const ConstVec3Span x = c.store.vec3("position");
+  NeighbourSearch grid;
+  grid.build(x, cell, d);
+  NeighbourList list;
+  {
+    SCOPED_TRACE("gather");
+    grid.gather(x, c.radius, list);
+    expect_same(list, brute_periodic(x, c.radius, false, d));
+  }
+  {
+    SCOPED_TRACE("symmetric");
+    grid.symmetric(x, c.radius, list);
+    const auto ref = brute_periodic(x, c.radius, true, d);
+    expect_same(list, ref);
+    std::int64_t across = 0;
+    for (std::size_t i = 0; i < ref.size(); ++i)
+      for (auto j : ref[i]) {
+        EXPECT_TRUE(ref[j].count(static_cast<std::uint32_t>(i)));
+        for (int k = 0; k < 3; ++k)
+          if (d.periodic[k] && std::abs(x[j][k] - x[i][k]) > 0.5 * d.length(k)) {
+            ++across;
+            break;
+          }
+      }
+    EXPECT_GT(across, 0) << "no pair meets across a periodic face";
+  }
+  // The open case must not see those pairs: periodicity changed the answer.
+  NeighbourSearch open;
+  open.build(x, cell);
+  NeighbourList open_list;
+  open.symmetric(x, c.radius, open_list);
+  EXPECT_LT(open_list.pairs(), list.pairs());
 }
 }  // namespace
 
@@ -104,13 +199,92 @@ TEST(NeighbourSearch, ListsDoNotDependOnTheThreadCount) {
   EXPECT_EQ(a.index, b.index);
 }
 
-TEST(NeighbourSearch, RefusesASymmetricRadiusWiderThanTheCells) {
+TEST(NeighbourSearch, SymmetricRadiiWiderThanTheCellsStayExact) {
   Cloud c = make_cloud(100, 5, 0.2);  // dense enough that the grid keeps 0.1 cells
   NeighbourSearch grid;
   grid.build(c.store.vec3("position"), 0.1);
   NeighbourList list;
-  EXPECT_THROW(grid.symmetric(c.store.vec3("position"), c.radius, list), RuntimeError);
+  grid.symmetric(c.store.vec3("position"), c.radius, list);
+  expect_same(list, brute(c.store.vec3("position"), c.radius, true));
   EXPECT_THROW(grid.build(c.store.vec3("position"), 0.0), RuntimeError);
+}
+
+TEST(NeighbourSearchPeriodic, BoxPeriodicInXyzMatchesBruteForce) {
+  // Not centred on the origin, and not a cube.
+  const Domain d = box(true, true, true, {-1.0, -0.5, 0.25}, {1.0, 0.5, 1.75});
+  Cloud c = make_box_cloud(2000, 11, d, 0.05, 0.15);
+  expect_periodic_search_exact(c, 0.15, d);
+}
+
+TEST(NeighbourSearchPeriodic, BoxPeriodicInYzOnlyMatchesBruteForce) {
+  const Domain d = box(false, true, true, {-1.0, -0.5, 0.25}, {1.0, 0.5, 1.75});
+  Cloud c = make_box_cloud(2000, 12, d, 0.05, 0.15);
+  expect_periodic_search_exact(c, 0.15, d);
+  // Along the open axis x, the two faces stay apart: particles 0 (x = lower) and 1 (x just
+  // below upper) are 2 m apart along x, so never neighbours whatever y and z.
+  NeighbourSearch grid;
+  grid.build(c.store.vec3("position"), 0.15, d);
+  NeighbourList list;
+  grid.symmetric(c.store.vec3("position"), c.radius, list);
+  for (std::int64_t s = list.offset[0]; s < list.offset[1]; ++s) EXPECT_NE(list.index[s], 1u);
+}
+
+TEST(NeighbourSearchPeriodic, OneOrTwoOrThreeCellsAlongAnAxisGiveEachNeighbourOnce) {
+  // Cells of 0.15: x 0.35 long holds 2 cells (0.175 wide), y 0.25 long holds 1, z 0.5 long 3;
+  // a search 2 r < L wide then spans the whole period of x, y or z (or all but one cell), the
+  // cases where a wrapped range could visit one cell twice or miss one. Radii < L_y / 2.
+  const Domain d = box(true, true, true, {0.0, -0.125, 1.0}, {0.35, 0.125, 1.5});
+  Cloud c = make_box_cloud(800, 13, d, 0.06, 0.12);
+  {
+    NeighbourSearch grid;
+    grid.build(c.store.vec3("position"), 0.15, d);
+    EXPECT_EQ(grid.cells(), 2u * 1u * 3u);
+  }
+  expect_periodic_search_exact(c, 0.15, d);
+  // The same box periodic along x only, and along y only.
+  for (int axis : {0, 1}) {
+    SCOPED_TRACE(std::string("periodic along ") + "xyz"[axis] + " only");
+    Domain one = d;
+    for (int k = 0; k < 3; ++k) one.periodic[k] = k == axis;
+    expect_periodic_search_exact(c, 0.15, one);
+  }
+}
+
+TEST(NeighbourSearchPeriodic, RefusesARadiusPastHalfTheBox) {
+  const Domain d = box(false, true, true, {-1.0, -0.5, 0.0}, {1.0, 0.5, 4.0});
+  Cloud c = make_box_cloud(100, 14, d, 0.05, 0.1);
+  const ConstVec3Span x = c.store.vec3("position");
+  NeighbourSearch grid;
+  grid.build(x, 0.6, d);
+  NeighbourList list;
+  c.radius[17] = 0.5;  // = L_y / 2: two images of a neighbour could both be in reach
+  try {
+    grid.gather(x, c.radius, list);
+    ADD_FAILURE() << "a radius of half the box was accepted";
+  } catch (const RuntimeError& e) {
+    EXPECT_NE(std::string(e.what()).find("reaches past half the periodic box along y (1.000000 m)"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(grid.symmetric(x, c.radius, list), RuntimeError);
+  // Just below half the box is accepted and exact.
+  c.radius[17] = 0.499;
+  grid.gather(x, c.radius, list);
+  expect_same(list, brute_periodic(x, c.radius, false, d));
+  // Along the open axis x (2 m) and the long periodic z (4 m) a radius of 0.6 is fine: only y
+  // limits it.
+  c.radius[17] = 0.6;
+  EXPECT_THROW(grid.gather(x, c.radius, list), RuntimeError);
+  Domain xz = d;
+  xz.periodic[1] = false;
+  xz.periodic[0] = true;
+  xz.upper[0] = 3.0;  // L_x = 4
+  NeighbourSearch grid_xz;
+  Cloud wide = make_box_cloud(100, 15, xz, 0.05, 0.1);
+  wide.radius[17] = 0.6;
+  grid_xz.build(wide.store.vec3("position"), 0.6, xz);
+  grid_xz.gather(wide.store.vec3("position"), wide.radius, list);
+  expect_same(list, brute_periodic(wide.store.vec3("position"), wide.radius, false, xz));
 }
 
 TEST(MortonOrder, IsAPermutationThatKeepsNeighboursClose) {

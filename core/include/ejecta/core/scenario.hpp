@@ -8,8 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "ejecta/sdk/domain.hpp"
 #include "ejecta/sdk/eos.hpp"
 #include "ejecta/sdk/parameters.hpp"
+#include "ejecta/sdk/placer.hpp"
 #include "ejecta/sdk/units.hpp"
 
 namespace ejecta::core {
@@ -30,12 +32,16 @@ struct MaterialSpec {
 struct BodySpec {
   std::string name;
   int material = -1;  // index into Scenario::materials, -1 for none
+  sdk::BodyShape shape = sdk::BodyShape::sphere;
   double radius = 0.0, density = 0.0, internal_energy = 0.0;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box edges
+  double blast_energy = 0.0, blast_radius = 0.0;   // point explosion (0: none / nearest node)
   std::int64_t nodes_across = 0, count = 0;
   std::uint64_t seed = 0;
   Eigen::Vector3d position = Eigen::Vector3d::Zero(), velocity = Eigen::Vector3d::Zero();
   ComponentChoice placer;
-  double mass() const;  // uniform sphere
+  double volume() const;
+  double mass() const { return density * volume(); }  // uniform
 };
 
 struct AnalysisSpec {
@@ -49,9 +55,11 @@ struct Scenario {
   std::filesystem::path source;
   int schema_version = 1;
   std::vector<std::string> plugin_paths;
+  sdk::Domain domain;  // open space unless `domain.periodic` says otherwise
   std::vector<MaterialSpec> materials;
   std::vector<BodySpec> bodies;
   std::optional<ComponentChoice> gravity, hydro;
+  std::string hydro_kernel;  // physics.hydro.kernel
   std::vector<ComponentChoice> timestep_criteria;
   sdk::Parameters timestep;  // dt_max, dt_min_fraction
   sdk::Parameters run;       // end_time, max_steps, checkpoint_every, threads, restart

@@ -13,6 +13,7 @@
 #include "ejecta/core/scenario.hpp"
 #include "ejecta/sdk/analysis.hpp"
 #include "ejecta/sdk/gravity.hpp"
+#include "ejecta/sdk/hydro.hpp"
 #include "ejecta/sdk/particles.hpp"
 #include "ejecta/sdk/placer.hpp"
 #include "ejecta/sdk/timestep.hpp"
@@ -51,6 +52,7 @@ class Simulation {
   const std::filesystem::path& output_dir() const { return output_dir_; }
 
   sdk::Gravity* gravity() const { return gravity_.get(); }
+  sdk::Hydro* hydro() const { return hydro_.get(); }
   const std::vector<NamedCriterion>& criteria() const { return criteria_; }
   std::vector<ScheduledAnalysis>& analyses() { return analyses_; }
   const std::vector<UsedComponent>& used_components() const { return used_; }
@@ -63,7 +65,8 @@ class Simulation {
   // Zeroes the accelerations and gathers every physics component's rates.
   void compute_rates(const sdk::StepInfo& step);
   Totals totals() const;
-  // The resolution length offered to timestep criteria (gravity softening for now).
+  // The resolution length offered to timestep criteria: the smallest smoothing length with
+  // hydro, else the gravitational softening, else the node spacing.
   double length_scale() const;
 
   // Wall-clock seconds spent per phase ("gravity", "io", ...), for the manifest.
@@ -71,6 +74,7 @@ class Simulation {
   const std::map<std::string, double>& timings() const { return timings_; }
 
  private:
+  void deposit_blast(const BodySpec& body, std::size_t first, std::size_t end);
   Scenario scenario_;
   PluginLoader& loader_;
   sdk::ParticleStore store_;
@@ -78,6 +82,7 @@ class Simulation {
   io::EventBus bus_;
   std::filesystem::path output_dir_;
   std::shared_ptr<sdk::Gravity> gravity_;
+  std::shared_ptr<sdk::Hydro> hydro_;
   std::vector<NamedCriterion> criteria_;
   std::vector<ScheduledAnalysis> analyses_;
   std::vector<std::shared_ptr<sdk::Placer>> placers_;  // one per body

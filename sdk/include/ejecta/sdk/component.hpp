@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <string>
 
+#include "ejecta/sdk/domain.hpp"
 #include "ejecta/sdk/export.hpp"
 #include "ejecta/sdk/particles.hpp"
 
@@ -15,6 +16,7 @@ struct SceneInfo {
   double mean_density = 0.0;  // of the reference body (largest mass) [kg m^-3]
   double radius = 0.0;        // of the reference body [m]
   double end_time = 0.0;      // [s]
+  Domain domain;              // open space unless the scenario declares a periodic box
 };
 
 // Where the time loop stands when a component is asked for something.

@@ -55,6 +55,19 @@ inline const FieldSpec sound_speed{"sound_speed", FieldType::real, dim::speed, "
                                    "Sound speed"};
 inline const FieldSpec smoothing_length{"smoothing_length", FieldType::real, dim::length,
                                         "SmoothingLengths", "SPH smoothing length h"};
+// Rates and auxiliary hydro fields. Rates are not written to snapshots (checkpoints hold every
+// field, so a restart continues bit for bit).
+inline const FieldSpec density_rate{"density_rate", FieldType::real, dim::density / dim::time, "",
+                                    "d(rho)/dt from the continuity equation"};
+inline const FieldSpec internal_energy_rate{"internal_energy_rate", FieldType::real,
+                                            dim::specific_energy / dim::time, "",
+                                            "du/dt from the SPH energy equation"};
+inline const FieldSpec signal_speed{"signal_speed", FieldType::real, dim::speed, "MaxSignalSpeeds",
+                                    "Largest pairwise signal speed over the neighbours (Courant step)"};
+inline const FieldSpec balsara{"balsara", FieldType::real, dim::none, "BalsaraSwitches",
+                               "Balsara factor |div v| / (|div v| + |curl v| + eps c/h) limiting viscosity in shear"};
+inline const FieldSpec velocity_divergence{"velocity_divergence", FieldType::real, dim::none / dim::time,
+                                           "VelocityDivergences", "SPH estimate of div v"};
 }  // namespace field
 
 }  // namespace ejecta::sdk

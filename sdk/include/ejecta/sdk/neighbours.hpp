@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "ejecta/sdk/domain.hpp"
 #include "ejecta/sdk/export.hpp"
 #include "ejecta/sdk/particles.hpp"
 
@@ -25,22 +26,26 @@ struct NeighbourList {
 class EJECTA_API NeighbourSearch {
  public:
   // Bins `x` into cells of side >= cell_size (enlarged if the grid would have far more cells
-  // than particles). Call again whenever positions move.
-  void build(ConstVec3Span x, double cell_size);
+  // than particles). Call again whenever positions move. Along the periodic axes of `domain`
+  // positions must lie in [lower, upper); separations are then taken to the nearest image
+  // (Domain::nearest_image), and a search radius must stay below half the box.
+  void build(ConstVec3Span x, double cell_size, const Domain& domain = {});
 
   // All j != i with |x_i - x_j| < radius[i] (a gather search: density by summation).
   void gather(ConstVec3Span x, std::span<const double> radius, NeighbourList& out) const;
   // All j != i with |x_i - x_j| < max(radius[i], radius[j]) (symmetric: SPH forces, so that
-  // i sees j exactly when j sees i). Needs the largest radius <= the cell size.
+  // i sees j exactly when j sees i): the gather list united with its transpose. Any cell size
+  // works; cells near the typical radius are fastest.
   void symmetric(ConstVec3Span x, std::span<const double> radius, NeighbourList& out) const;
 
   double cell_size() const { return cell_; }
   std::size_t cells() const { return static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2]; }
 
  private:
-  template <bool Symmetric>
   void query(ConstVec3Span x, std::span<const double> radius, NeighbourList& out) const;
   double origin_[3] = {0, 0, 0};
+  double width_[3] = {0, 0, 0};  // cell widths (periodic axes: the box divided evenly)
+  Domain domain_;
   double cell_ = 0, max_radius_seen_ = 0;
   std::int64_t dims_[3] = {1, 1, 1};
   std::vector<std::int64_t> cell_start_;  // size cells + 1

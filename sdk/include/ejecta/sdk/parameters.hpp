@@ -40,6 +40,9 @@ struct EJECTA_API ParamSpec {
   std::optional<double> min_value, max_value;  // inclusive unless *_exclusive
   bool min_exclusive = false, max_exclusive = false;
   std::vector<std::string> choices;  // for ParamType::choice
+  // For ParamType::string: the value names a component of this kind ("kernel"); the scenario
+  // loader checks that it exists (with a did-you-mean) and the docs say what it names.
+  std::string component_kind;
 
   // Chainable refinements: schema.real("theta", dim::none, "...").def(0.5).range(0.0, 1.5);
   ParamSpec& def(ParamValue v) { default_value = std::move(v); return *this; }
@@ -48,6 +51,7 @@ struct EJECTA_API ParamSpec {
   ParamSpec& max(double v, bool exclusive = false) { max_value = v; max_exclusive = exclusive; return *this; }
   ParamSpec& range(double lo, double hi) { min_value = lo; max_value = hi; return *this; }
   ParamSpec& positive() { return min(0.0, true); }
+  ParamSpec& names(std::string kind) { component_kind = std::move(kind); return *this; }
 
   bool optional() const { return !is_required && std::holds_alternative<std::monostate>(default_value); }
   std::string range_text() const;  // "0 <= theta <= 1.5", empty if unbounded

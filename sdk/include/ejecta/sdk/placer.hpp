@@ -7,10 +7,15 @@
 
 namespace ejecta::sdk {
 
-// What a body asks of its placer: fill a sphere of `radius` centred on the origin, with either
-// about `count` nodes or `nodes_across` nodes along a diameter (exactly one of the two is > 0).
+enum class BodyShape { sphere, box };
+
+// What a body asks of its placer: fill a sphere of `radius` (or a box of edge lengths `size`)
+// centred on the origin, with either about `count` nodes or `nodes_across` nodes along a
+// diameter (the box's x edge) — exactly one of the two is > 0.
 struct PlacementRequest {
-  double radius = 0.0;              // [m]
+  double radius = 0.0;              // [m], for spheres
+  BodyShape shape = BodyShape::sphere;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box edge lengths [m], for boxes
   std::int64_t count = 0;           // target node count, or 0
   std::int64_t nodes_across = 0;    // nodes along a diameter, or 0
   std::uint64_t seed = 0;           // for placers that draw random numbers

@@ -1,0 +1,538 @@
+// The verification checks of `ejecta verify` (checks.hpp has what each one measures).
+#include "ejecta/core/verification/checks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <tuple>
+#include <unordered_map>
+
+#include "ejecta/core/plugin_loader.hpp"
+#include "ejecta/core/problems.hpp"
+#include "ejecta/core/scenario.hpp"
+#include "ejecta/core/suggest.hpp"
+#include "ejecta/core/verification/hugoniot.hpp"
+#include "ejecta/core/verification/riemann.hpp"
+#include "ejecta/core/verification/run_output.hpp"
+#include "ejecta/core/verification/sedov.hpp"
+#include "ejecta/sdk/error.hpp"
+
+namespace ejecta::core::verification {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// ---------------------------------------------------------------------------------------------
+// Settings
+
+const VerificationProblem& problem(std::string_view name) {
+  for (const auto& p : verification_problems())
+    if (p.name == name) return p;
+  throw sdk::InputError("verify: " + unknown_name("verification problem", name, verification_problem_names()));
+}
+
+// The problem's settings with the overrides applied; an unknown name is an error.
+class Settings {
+ public:
+  Settings(const VerificationProblem& p, const Tolerances& overrides) : problem_(p.name) {
+    std::vector<std::string> known;
+    for (const auto& s : p.settings) {
+      values_[s.name] = s.default_value;
+      known.push_back(s.name);
+    }
+    for (const auto& [name, value] : overrides) {
+      if (!values_.contains(name))
+        throw sdk::InputError("verify " + p.name + ": " + unknown_name("setting", name, known));
+      if (std::isnan(value)) throw sdk::InputError("verify " + p.name + ": " + name + " must be a number, got NaN");
+      values_[name] = value;
+      given_.push_back(name);
+    }
+  }
+  double operator[](const std::string& name) const { return values_.at(name); }
+  bool given(const std::string& name) const { return std::find(given_.begin(), given_.end(), name) != given_.end(); }
+  const std::string& problem() const { return problem_; }
+
+ private:
+  std::string problem_;
+  std::unordered_map<std::string, double> values_;
+  std::vector<std::string> given_;
+};
+
+Metric metric(const std::string& name, double value, double threshold) {
+  return {name, value, threshold, threshold == kInf || value <= threshold};
+}
+Metric thresholded(const Settings& s, const std::string& name, double value) { return metric(name, value, s[name]); }
+Metric info(const std::string& name, double value) { return metric(name, value, kInf); }
+
+// ---------------------------------------------------------------------------------------------
+// The run
+
+struct Run {
+  fs::path dir;
+  Scenario scenario;
+  std::vector<fs::path> snapshots;
+};
+
+[[noreturn]] void bad(const Settings& s, const std::string& what) {
+  throw sdk::InputError("verify " + s.problem() + ": " + what);
+}
+
+Run open_run(const fs::path& dir, PluginLoader& loader, const Settings& s) {
+  Run run;
+  run.dir = dir;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    bad(s, "run folder '" + dir.string() + "' " + (fs::exists(dir, ec) ? "is not a folder" : "does not exist"));
+  const fs::path resolved = dir / "resolved.yaml";
+  if (!fs::is_regular_file(resolved, ec))
+    bad(s, "'" + resolved.string() + "' does not exist: is '" + dir.string() + "' the output folder of `ejecta run`?");
+  run.scenario = load_scenario(resolved, {}, loader);
+  try {
+    run.snapshots = snapshot_files(dir);
+  } catch (const sdk::InputError& e) {
+    bad(s, e.what());
+  }
+  return run;
+}
+
+// The last snapshot, which must be later than t = 0.
+Snapshot last_snapshot(const Run& run, const Settings& s) {
+  Snapshot snap = read_snapshot(run.snapshots.back());
+  if (!(snap.time > 0.0))
+    bad(s, "the last snapshot '" + snap.path.string() + "' is at t = " + format_real(snap.time) +
+               " s; the check needs one after the start");
+  return snap;
+}
+
+const BodySpec& body(const Run& run, const Settings& s, const std::string& name) {
+  std::vector<std::string> names;
+  for (const auto& b : run.scenario.bodies) {
+    if (b.name == name) return b;
+    names.push_back(b.name);
+  }
+  bad(s, "the run (" + (run.dir / "resolved.yaml").string() + ") needs a body named '" + name + "': " +
+             unknown_name("body", name, names, "the scenario has no bodies"));
+}
+
+int body_index(const Run& run, const BodySpec& b) { return static_cast<int>(&b - run.scenario.bodies.data()); }
+
+const MaterialSpec& material_of(const Run& run, const Settings& s, const BodySpec& b) {
+  if (b.material < 0 || b.material >= static_cast<int>(run.scenario.materials.size()))
+    bad(s, "body '" + b.name + "' has no material");
+  return run.scenario.materials[static_cast<std::size_t>(b.material)];
+}
+
+void require_box(const Settings& s, const BodySpec& b) {
+  if (b.shape != sdk::BodyShape::box) bad(s, "body '" + b.name + "' must be a box (shape: box)");
+}
+
+// The initial particle spacing of a body, (V / N)^(1/3) with N its particles in the snapshot
+// (BodyIDs), or all particles when the snapshot has no BodyIDs.
+double initial_spacing(const Run& run, const BodySpec& b, const Snapshot& snap) {
+  std::size_t n = snap.size();
+  if (!snap.body.empty()) n = static_cast<std::size_t>(std::count(snap.body.begin(), snap.body.end(), body_index(run, b)));
+  if (n == 0 || !(b.volume() > 0.0)) return 0.0;
+  return std::cbrt(b.volume() / static_cast<double>(n));
+}
+
+// The separation of a particle from a point along axis k, nearest image in a periodic box.
+double separation(const Run& run, const Snapshot& snap, std::size_t i, int k, double from) {
+  return run.scenario.domain.nearest(snap.position[static_cast<std::size_t>(k)][i] - from, k);
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  if (v.size() % 2 == 1) return *mid;
+  return 0.5 * (*mid + *std::max_element(v.begin(), mid));
+}
+
+CheckResult result_for(const Run& run, const Settings& s, const Snapshot* snap) {
+  CheckResult r;
+  r.name = s.problem();
+  r.run_dir = run.dir;
+  if (snap) {
+    r.snapshot = snap->path;
+    r.time = snap->time;
+  }
+  return r;
+}
+
+// The two bodies of a planar problem, `left` and `right`, boxes of one material, left below
+// right along x; returns the interface x0 = left.position.x + left.size.x / 2.
+double planar_interface(const Run& run, const Settings& s, const BodySpec& left, const BodySpec& right) {
+  require_box(s, left);
+  require_box(s, right);
+  if (left.material != right.material)
+    bad(s, "bodies 'left' and 'right' must be of one material, got '" + material_of(run, s, left).name + "' and '" +
+               material_of(run, s, right).name + "'");
+  if (!(left.position.x() < right.position.x()))
+    bad(s, "body 'left' (x = " + format_real(left.position.x()) + " m) must lie below body 'right' (x = " +
+               format_real(right.position.x()) + " m) along x");
+  return left.position.x() + 0.5 * left.size.x();
+}
+
+// Where the mean density, binned in distance d from the interface with width w and walked
+// outward from the bin holding `start`, first falls below `level`: linear interpolation between
+// the last bin centre at or above it and the first below. NaN when it never does, or when the
+// start bin is already below.
+double front_position(const std::vector<double>& d, const std::vector<double>& rho, double w, double level,
+                      double start) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (d.empty() || !(w > 0.0)) return nan;
+  const RadialProfile p = radial_density_profile(d, rho, w);
+  std::size_t k = std::min(static_cast<std::size_t>(std::max(0.0, start) / w), p.mean_density.size() - 1);
+  while (k < p.count.size() && p.count[k] == 0) ++k;
+  if (k >= p.count.size() || p.mean_density[k] < level) return nan;
+  std::size_t last = k;
+  for (++k; k < p.count.size(); ++k) {
+    if (p.count[k] == 0) continue;
+    if (p.mean_density[k] < level) {
+      const double a = p.mean_density[last], b = p.mean_density[k];
+      return p.centre(last) + (a - level) / (a - b) * (p.centre(k) - p.centre(last));
+    }
+    last = k;
+  }
+  return nan;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The checks
+
+CheckResult sod(const fs::path& dir, PluginLoader& loader, const Settings& s) {
+  const Run run = open_run(dir, loader, s);
+  const BodySpec& left = body(run, s, "left");
+  const BodySpec& right = body(run, s, "right");
+  const double x0 = planar_interface(run, s, left, right);
+  const MaterialSpec& m = material_of(run, s, left);
+  if (m.eos.name != "ideal-gas")
+    bad(s, "material '" + m.name + "' must be an ideal gas (eos: ideal-gas), got eos '" + m.eos.name + "'");
+  const double gamma = m.eos.params.real("gamma");
+  auto state = [&](const BodySpec& b) -> GasState {
+    return {b.density, b.velocity.x(), (gamma - 1.0) * b.density * b.internal_energy};
+  };
+  const ExactRiemann exact(state(left), state(right), gamma);
+
+  const Snapshot snap = last_snapshot(run, s);
+  require_dataset(snap, snap.density, "Densities");
+  require_dataset(snap, snap.pressure, "Pressures");
+  require_dataset(snap, snap.velocity[0], "Velocities");
+  const double half_width = s["half_width"];
+  double l1_rho = 0.0, l1_p = 0.0, l1_u = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < snap.size(); ++i) {
+    const double dx = separation(run, snap, i, 0, x0);
+    if (!(std::abs(dx) < half_width)) continue;
+    const GasState w = exact.sample(dx / snap.time);
+    l1_rho += std::abs(snap.density[i] - w.rho);
+    l1_p += std::abs(snap.pressure[i] - w.p);
+    l1_u += std::abs(snap.velocity[0][i] - w.u);
+    ++n;
+  }
+  if (n == 0)
+    bad(s, "no particle of '" + snap.path.string() + "' lies within half_width = " + format_real(half_width) +
+               " m of the interface x0 = " + format_real(x0) + " m");
+  CheckResult r = result_for(run, s, &snap);
+  r.metrics.push_back(thresholded(s, "density_l1", l1_rho / n));
+  r.metrics.push_back(thresholded(s, "pressure_l1", l1_p / n));
+  r.metrics.push_back(thresholded(s, "velocity_l1", l1_u / n));
+  r.metrics.push_back(info("particles_compared", static_cast<double>(n)));
+  return r;
+}
+
+// max_r |e_tot[r] - e_tot[0]| / |e_tot[0]| from diagnostics.csv.
+double energy_drift(const Run& run, const Settings& s) {
+  const Diagnostics d = read_diagnostics(run.dir / "diagnostics.csv");
+  const std::vector<double> e = d.column("e_tot");
+  if (!(e[0] != 0.0) || !std::isfinite(e[0]))
+    bad(s, "'" + d.path.string() + "' starts with e_tot = " + format_real(e[0]) + " J: nothing to normalise by");
+  double worst = 0.0;
+  for (double v : e) worst = std::max(worst, std::isfinite(v) ? std::abs(v - e[0]) / std::abs(e[0]) : kInf);
+  return worst;
+}
+
+CheckResult sedov(const fs::path& dir, PluginLoader& loader, const Settings& s) {
+  const Run run = open_run(dir, loader, s);
+  if (run.scenario.bodies.empty()) bad(s, "the run has no bodies");
+  const BodySpec& b = run.scenario.bodies.front();
+  if (!(b.blast_energy > 0.0)) bad(s, "body '" + b.name + "' has no blast_energy");
+  const MaterialSpec& m = material_of(run, s, b);
+  if (m.eos.name == "ideal-gas" && !s.given("xi0")) {
+    const double gamma = m.eos.params.real("gamma");
+    if (std::abs(gamma - 5.0 / 3.0) > 1e-9)
+      bad(s, "xi0 = " + format_real(s["xi0"]) + " is the Sedov constant for gamma = 5/3; material '" + m.name +
+                 "' has gamma = " + format_real(gamma) + ": give --tolerance xi0=VALUE");
+  }
+  const Snapshot snap = last_snapshot(run, s);
+  require_dataset(snap, snap.density, "Densities");
+  double w = s["bin_width"];
+  if (!(w > 0.0)) w = initial_spacing(run, b, read_snapshot(run.snapshots.front()));
+  if (!(w > 0.0)) bad(s, "cannot tell the initial spacing of body '" + b.name + "': give --tolerance bin_width=VALUE");
+
+  std::vector<double> radius(snap.size());
+  for (std::size_t i = 0; i < snap.size(); ++i) {
+    double dx = snap.position[0][i] - b.position.x(), dy = snap.position[1][i] - b.position.y(),
+           dz = snap.position[2][i] - b.position.z();
+    run.scenario.domain.nearest_image(dx, dy, dz);
+    radius[i] = std::sqrt(dx * dx + dy * dy + dz * dz);
+  }
+  const ShockRadius measured = measure_shock_radius(radius, snap.density, w);
+  const double expected = sedov_shock_radius(b.blast_energy, b.density, snap.time, s["xi0"]);
+  CheckResult r = result_for(run, s, &snap);
+  r.metrics.push_back(thresholded(s, "shock_radius_rel_error", std::abs(measured.radius - expected) / expected));
+  r.metrics.push_back(thresholded(s, "energy_drift", energy_drift(run, s)));
+  r.metrics.push_back(info("shock_radius", measured.radius));
+  r.metrics.push_back(info("shock_radius_exact", expected));
+  r.metrics.push_back(info("bin_width", w));
+  return r;
+}
+
+CheckResult static_body(const fs::path& dir, PluginLoader& loader, const Settings& s) {
+  const Run run = open_run(dir, loader, s);
+  const Snapshot first = read_snapshot(run.snapshots.front());
+  const Snapshot last = read_snapshot(run.snapshots.back());
+  require_dataset(last, last.velocity[0], "Velocities");
+  require_dataset(last, last.sound_speed, "SoundSpeeds");
+  require_dataset(last, last.density, "Densities");
+  require_dataset(first, first.density, "Densities");
+  double v_max = 0.0, c_max = 0.0;
+  for (std::size_t i = 0; i < last.size(); ++i) {
+    const double v2 = last.velocity[0][i] * last.velocity[0][i] + last.velocity[1][i] * last.velocity[1][i] +
+                      last.velocity[2][i] * last.velocity[2][i];
+    v_max = std::max(v_max, std::isfinite(v2) ? std::sqrt(v2) : kInf);
+    c_max = std::max(c_max, last.sound_speed[i]);
+  }
+  if (!(c_max > 0.0)) bad(s, "every sound speed in '" + last.path.string() + "' is zero: nothing to compare |v| with");
+
+  // Density against the first snapshot, particle by particle: matched by ParticleIDs, since the
+  // store may be reordered (Morton order) between snapshots.
+  std::unordered_map<std::int64_t, double> rho0;
+  const bool by_id = !first.id.empty() && !last.id.empty();
+  if (by_id)
+    for (std::size_t i = 0; i < first.size(); ++i) rho0[first.id[i]] = first.density[i];
+  else if (first.size() != last.size())
+    bad(s, "the first and last snapshots hold different particle counts and no ParticleIDs");
+  double deviation = 0.0;
+  for (std::size_t i = 0; i < last.size(); ++i) {
+    double ref = 0.0;
+    if (by_id) {
+      const auto it = rho0.find(last.id[i]);
+      if (it == rho0.end()) bad(s, "particle " + std::to_string(last.id[i]) + " of '" + last.path.string() +
+                                       "' is not in the first snapshot");
+      ref = it->second;
+    } else {
+      ref = first.density[i];
+    }
+    deviation = std::max(deviation, std::abs(last.density[i] / ref - 1.0));
+  }
+  CheckResult r = result_for(run, s, &last);
+  r.metrics.push_back(thresholded(s, "max_speed_over_sound_speed", v_max / c_max));
+  r.metrics.push_back(thresholded(s, "max_density_deviation", deviation));
+  r.metrics.push_back(info("max_speed", v_max));
+  return r;
+}
+
+CheckResult shock(const fs::path& dir, PluginLoader& loader, const Settings& s) {
+  const Run run = open_run(dir, loader, s);
+  const BodySpec& left = body(run, s, "left");
+  const BodySpec& right = body(run, s, "right");
+  const double x0 = planar_interface(run, s, left, right);
+  const MaterialSpec& m = material_of(run, s, left);
+  if (!m.eos_instance) bad(s, "material '" + m.name + "' has no equation of state");
+  const double up = 0.5 * (left.velocity.x() - right.velocity.x());
+  if (!(up > 0.0) || std::abs(left.velocity.x() + right.velocity.x()) > 1e-9 * up)
+    bad(s, "bodies 'left' and 'right' must meet at +u_p and -u_p along x (a symmetric impact), got v_x = " +
+               format_real(left.velocity.x()) + " and " + format_real(right.velocity.x()) + " m/s");
+  if (std::abs(left.density - right.density) > 1e-12 * left.density ||
+      std::abs(left.internal_energy - right.internal_energy) > 1e-12 * std::abs(left.internal_energy))
+    bad(s, "bodies 'left' and 'right' must start in one state (density and internal_energy)");
+  const double rho0 = left.density;
+  const HugoniotState h = hugoniot_jump(*m.eos_instance, rho0, left.internal_energy, up);
+
+  const Snapshot snap = last_snapshot(run, s);
+  require_dataset(snap, snap.density, "Densities");
+  require_dataset(snap, snap.pressure, "Pressures");
+  const double D = (h.shock_speed - up) * snap.time;
+  std::vector<double> rho_plateau, p_plateau;
+  std::vector<double> d_left, rho_left, d_right, rho_right;
+  for (std::size_t i = 0; i < snap.size(); ++i) {
+    const double dx = separation(run, snap, i, 0, x0);
+    const double d = std::abs(dx);
+    if (d > 0.25 * D && d < 0.75 * D) {
+      rho_plateau.push_back(snap.density[i]);
+      p_plateau.push_back(snap.pressure[i]);
+    }
+    (dx < 0 ? d_left : d_right).push_back(d);
+    (dx < 0 ? rho_left : rho_right).push_back(snap.density[i]);
+  }
+  if (rho_plateau.empty())
+    bad(s, "no particle of '" + snap.path.string() + "' lies on the plateau 0.25 D < |x - x0| < 0.75 D (D = " +
+               format_real(D) + " m, x0 = " + format_real(x0) + " m): the last snapshot is too early");
+  const double rho_med = median(rho_plateau), p_med = median(p_plateau);
+
+  double w = s["bin_width"];
+  if (!(w > 0.0)) w = initial_spacing(run, left, read_snapshot(run.snapshots.front()));
+  const double level = 0.5 * (rho0 + h.rho1);
+  const double front = 0.5 * (front_position(d_left, rho_left, w, level, 0.5 * D) +
+                              front_position(d_right, rho_right, w, level, 0.5 * D));
+
+  CheckResult r = result_for(run, s, &snap);
+  r.metrics.push_back(thresholded(s, "plateau_density_rel_error", std::abs(rho_med - h.rho1) / h.rho1));
+  r.metrics.push_back(thresholded(s, "plateau_pressure_rel_error", std::abs(p_med - h.p1) / std::abs(h.p1)));
+  r.metrics.push_back(thresholded(s, "shock_position_rel_error", std::abs(front - D) / D));
+  r.metrics.push_back(info("plateau_density", rho_med));
+  r.metrics.push_back(info("hugoniot_density", h.rho1));
+  r.metrics.push_back(info("plateau_pressure", p_med));
+  r.metrics.push_back(info("hugoniot_pressure", h.p1));
+  r.metrics.push_back(info("shock_position", front));
+  r.metrics.push_back(info("shock_position_exact", D));
+  r.metrics.push_back(info("shock_speed", h.shock_speed));
+  return r;
+}
+
+// sum_i m_i |v_i| and sum_i m_i |x_i| |v_i| of a snapshot.
+std::pair<double, double> momentum_scales(const Snapshot& snap) {
+  double p = 0.0, l = 0.0;
+  for (std::size_t i = 0; i < snap.size(); ++i) {
+    const double v = std::hypot(snap.velocity[0][i], snap.velocity[1][i], snap.velocity[2][i]);
+    const double x = std::hypot(snap.position[0][i], snap.position[1][i], snap.position[2][i]);
+    p += snap.mass[i] * v;
+    l += snap.mass[i] * x * v;
+  }
+  return {p, l};
+}
+
+CheckResult momentum(const fs::path& dir, PluginLoader& loader, const Settings& s) {
+  const Run run = open_run(dir, loader, s);
+  const Diagnostics d = read_diagnostics(run.dir / "diagnostics.csv");
+  Snapshot snap = read_snapshot(run.snapshots.front());
+  require_dataset(snap, snap.velocity[0], "Velocities");
+  auto [p_scale, l_scale] = momentum_scales(snap);
+  if (!(p_scale > 0.0) || !(l_scale > 0.0)) {  // starts at rest (a collapse): scale by the end
+    snap = read_snapshot(run.snapshots.back());
+    require_dataset(snap, snap.velocity[0], "Velocities");
+    std::tie(p_scale, l_scale) = momentum_scales(snap);
+  }
+  if (!(p_scale > 0.0) || !(l_scale > 0.0))
+    bad(s, "no particle moves in the first or the last snapshot: nothing to normalise the momenta by");
+  auto drift = [&](const char* a, const char* b, const char* c) {
+    const std::vector<double> x = d.column(a), y = d.column(b), z = d.column(c);
+    double worst = 0.0;
+    for (std::size_t r = 0; r < x.size(); ++r) {
+      const double v = std::hypot(x[r] - x[0], y[r] - y[0], z[r] - z[0]);
+      worst = std::max(worst, std::isfinite(v) ? v : kInf);
+    }
+    return worst;
+  };
+  CheckResult r = result_for(run, s, nullptr);
+  r.snapshot = snap.path;
+  r.time = d.column("time").back();
+  r.metrics.push_back(thresholded(s, "linear_momentum_drift", drift("px", "py", "pz") / p_scale));
+  // In a periodic box angular momentum is not conserved (positions wrap, forces act between
+  // nearest images): there it is reported for information unless a threshold is given.
+  const double l_drift = drift("lx", "ly", "lz") / l_scale;
+  if (run.scenario.domain.any_periodic() && !s.given("angular_momentum_drift"))
+    r.metrics.push_back(info("angular_momentum_drift", l_drift));
+  else
+    r.metrics.push_back(thresholded(s, "angular_momentum_drift", l_drift));
+  r.metrics.push_back(info("momentum_scale", p_scale));
+  r.metrics.push_back(info("angular_momentum_scale", l_scale));
+  return r;
+}
+
+}  // namespace
+
+bool CheckResult::passed() const {
+  return std::all_of(metrics.begin(), metrics.end(), [](const Metric& m) { return m.passed; });
+}
+
+const std::vector<VerificationProblem>& verification_problems() {
+  static const std::vector<VerificationProblem> list{
+      {"sod",
+       "Sod shock tube: the last snapshot against the exact Riemann solution (Toro ch. 4)",
+       {{"density_l1", 1.5e-2, true, "mean |rho - rho_exact| within half_width of the interface [kg/m^3]"},
+        {"pressure_l1", kInf, true, "mean |P - P_exact| [Pa] (for information unless given)"},
+        {"velocity_l1", kInf, true, "mean |v_x - u_exact| [m/s] (for information unless given)"},
+        {"half_width", 0.5, false, "particles with |x - x0| below this are compared [m]"}}},
+      {"sedov",
+       "Sedov-Taylor blast: shock radius against xi0 (E t^2/rho)^(1/5), and total-energy conservation",
+       {{"shock_radius_rel_error", 0.03, true, "|R - R_exact| / R_exact"},
+        {"energy_drift", 5e-4, true, "max |e_tot - e_tot[0]| / |e_tot[0]| (diagnostics.csv)"},
+        {"bin_width", 0.0, false, "radial bin width [m]; 0: the initial spacing (V/N)^(1/3)"},
+        {"xi0", kSedovXi0Gamma5Over3, false, "Sedov constant (1.15167: gamma = 5/3, 3D)"}}},
+      {"static",
+       "A body at rest stays at rest: max |v| / max c_s in the last snapshot",
+       {{"max_speed_over_sound_speed", 1e-12, true, "max |v| / max c_s"},
+        {"max_density_deviation", kInf, true, "max |rho / rho_first - 1| (for information unless given)"}}},
+      {"shock",
+       "Symmetric planar impact: the shocked plateau against the Rankine-Hugoniot state of the EOS",
+       {{"plateau_density_rel_error", 0.05, true, "|median rho - rho1| / rho1 on 0.25 D < |x - x0| < 0.75 D"},
+        {"plateau_pressure_rel_error", 0.05, true, "|median P - P1| / P1 on the plateau"},
+        {"shock_position_rel_error", kInf, true, "|x_shock - D| / D (for information unless given)"},
+        {"bin_width", 0.0, false, "bin width locating the shock [m]; 0: the initial spacing (V/N)^(1/3)"}}},
+      {"momentum",
+       "Conservation of linear and angular momentum over diagnostics.csv",
+       {{"linear_momentum_drift", 1e-12, true, "max |p(t) - p(0)| / sum m |v|"},
+        {"angular_momentum_drift", 1e-12, true,
+         "max |l(t) - l(0)| / sum m |x| |v| (for information in a periodic domain unless given)"}}},
+  };
+  return list;
+}
+
+std::vector<std::string> verification_problem_names() {
+  std::vector<std::string> names;
+  for (const auto& p : verification_problems()) names.push_back(p.name);
+  return names;
+}
+
+namespace {
+
+// Runs one check, naming the problem in the messages of the readers' errors ("verify sod: snapshot
+// '...' has no Pressures dataset"); scenario errors keep their file:line:column form.
+using CheckFunction = CheckResult (*)(const fs::path&, PluginLoader&, const Settings&);
+CheckResult run_named(const char* name, CheckFunction f, const fs::path& run_dir, PluginLoader& loader,
+                      const Tolerances& t) {
+  const Settings s(problem(name), t);
+  try {
+    return f(run_dir, loader, s);
+  } catch (const ScenarioError&) {
+    throw;
+  } catch (const sdk::InputError& e) {
+    const std::string msg = e.what();
+    if (msg.rfind("verify ", 0) == 0) throw;
+    throw sdk::InputError("verify " + s.problem() + ": " + msg);
+  }
+}
+
+}  // namespace
+
+CheckResult check_sod(const fs::path& run_dir, PluginLoader& loader, const Tolerances& t) {
+  return run_named("sod", sod, run_dir, loader, t);
+}
+CheckResult check_sedov(const fs::path& run_dir, PluginLoader& loader, const Tolerances& t) {
+  return run_named("sedov", sedov, run_dir, loader, t);
+}
+CheckResult check_static(const fs::path& run_dir, PluginLoader& loader, const Tolerances& t) {
+  return run_named("static", static_body, run_dir, loader, t);
+}
+CheckResult check_shock(const fs::path& run_dir, PluginLoader& loader, const Tolerances& t) {
+  return run_named("shock", shock, run_dir, loader, t);
+}
+CheckResult check_momentum(const fs::path& run_dir, PluginLoader& loader, const Tolerances& t) {
+  return run_named("momentum", momentum, run_dir, loader, t);
+}
+
+CheckResult run_check(std::string_view name, const fs::path& run_dir, PluginLoader& loader, const Tolerances& t) {
+  const VerificationProblem& p = problem(name);  // the did-you-mean for an unknown name
+  if (p.name == "sod") return check_sod(run_dir, loader, t);
+  if (p.name == "sedov") return check_sedov(run_dir, loader, t);
+  if (p.name == "static") return check_static(run_dir, loader, t);
+  if (p.name == "shock") return check_shock(run_dir, loader, t);
+  return check_momentum(run_dir, loader, t);
+}
+
+}  // namespace ejecta::core::verification

@@ -1,0 +1,357 @@
+#include "sph_hydro.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <string>
+
+#include "ejecta/sdk/error.hpp"
+#include "ejecta/sdk/fields.hpp"
+#include "ejecta/sdk/log.hpp"
+
+namespace ejecta::plugins::sph {
+namespace {
+
+constexpr const char* kLabel = "hydro.sph";
+namespace field = sdk::field;
+
+const sdk::FieldSpec xsph_field{"xsph_velocity", sdk::FieldType::vec3, sdk::dim::speed, "",
+                                "XSPH correction added to the velocity in the drift"};
+
+std::string fmt(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+SphOptions options_from(const sdk::Parameters& p) {
+  SphOptions o;
+  o.summation = p.string("density") == "summation";
+  if (p.has("eta")) o.eta = p.real("eta");
+  if (p.has("h_max")) o.h_max = p.real("h_max");
+  o.h_max_factor = p.real("h_max_factor");
+  o.h_min = p.real("h_min");
+  o.alpha = p.real("alpha");
+  o.beta = p.real("beta");
+  o.balsara = p.boolean("balsara");
+  o.xsph = p.real("xsph");
+  return o;
+}
+
+// Smoothing-length iteration of summation density: growth allowed per neighbour gather, the
+// number of gathers, and the relative tolerance on h.
+constexpr double kGrow = 1.3;
+constexpr int kRounds = 8;
+constexpr double kTolerance = 1e-8;
+
+// Cells of the neighbour grid near the median search radius: the fastest choice when most
+// smoothing lengths are alike and a few (ejecta, shocked gas) differ.
+double typical_radius(std::vector<double> r) {
+  std::erase(r, 0.0);
+  if (r.empty()) return 1.0;
+  auto mid = r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2);
+  std::nth_element(r.begin(), mid, r.end());
+  return *mid;
+}
+
+}  // namespace
+
+sdk::ParameterSchema SphHydro::schema() {
+  sdk::ParameterSchema s;
+  s.choice("density", {"continuity", "summation"},
+           "How density is found: integrating the continuity equation (the seed's choice, Appendix A) "
+           "or by kernel summation over the neighbours")
+      .def(std::string{"continuity"});
+  s.real("eta", sdk::dim::none,
+         "Smoothing length in units of the local particle spacing, h = eta (m / rho)^(1/3) (sets the neighbour number); "
+         "unset: the kernel's recommended value (1.2 for the cubic spline, about 58 neighbours)")
+      .positive()
+      .max(3.0);
+  s.real("h_max", sdk::dim::length,
+         "Largest smoothing length; sets the density floor rho_min = m / h_max^3 (seed A4); unset: h_max_factor x the initial node spacing")
+      .positive();
+  s.real("h_max_factor", sdk::dim::none, "h_max in units of the smallest initial node spacing, when h_max is unset (seed: 'a few times')")
+      .def(4.0)
+      .positive();
+  s.real("h_min", sdk::dim::length, "Smallest smoothing length; 0: no limit").def(0.0).min(0.0);
+  s.real("alpha", sdk::dim::none, "Linear (bulk) artificial viscosity coefficient (Monaghan 1992)").def(1.0).min(0.0);
+  s.real("beta", sdk::dim::none, "Quadratic (von Neumann-Richtmyer) artificial viscosity coefficient").def(2.0).min(0.0);
+  s.boolean("balsara", "Scale the viscosity by the Balsara (1995) factor |div v| / (|div v| + |curl v|) to spare shear flows")
+      .def(false);
+  s.real("xsph", sdk::dim::none, "XSPH coefficient eps (Monaghan 1989): particles drift with the velocity smoothed by this fraction; 0: off")
+      .def(0.0)
+      .range(0.0, 1.0);
+  return s;
+}
+
+SphHydro::SphHydro(const sdk::Parameters& parameters) : SphHydro(options_from(parameters)) {}
+
+SphHydro::SphHydro(const SphOptions& options) : options_(options) {
+  auto bad = [](const std::string& what) { throw sdk::InputError(std::string(kLabel) + ": " + what); };
+  if (options_.eta < 0 || options_.eta > 3) bad("eta must satisfy 0 < eta <= 3, got " + fmt(options_.eta));
+  if (options_.h_max < 0) bad("h_max must be > 0, got " + fmt(options_.h_max) + " m");
+  if (!(options_.h_max_factor > 0)) bad("h_max_factor must be > 0, got " + fmt(options_.h_max_factor));
+  if (options_.h_min < 0) bad("h_min must be >= 0, got " + fmt(options_.h_min) + " m");
+  if (options_.h_max > 0 && options_.h_min > options_.h_max)
+    bad("h_min (" + fmt(options_.h_min) + " m) is above h_max (" + fmt(options_.h_max) + " m)");
+  if (options_.alpha < 0 || options_.beta < 0) bad("alpha and beta must be >= 0");
+  if (options_.xsph < 0 || options_.xsph > 1) bad("xsph must satisfy 0 <= xsph <= 1, got " + fmt(options_.xsph));
+}
+
+void SphHydro::bind(sdk::HydroBindings bindings) {
+  if (bindings.eos.empty())
+    throw sdk::InputError(std::string(kLabel) + ": the scene defines no materials; hydro needs an EOS for every body");
+  for (std::size_t k = 0; k < bindings.eos.size(); ++k)
+    if (!bindings.eos[k])
+      throw sdk::InputError(std::string(kLabel) + ": material '" + bindings.material_names[k] + "' has no EOS");
+  bindings_ = std::move(bindings);
+  eta_ = options_.eta > 0 ? options_.eta : bindings_.kernel.eta();
+  if (!(eta_ > 0)) eta_ = 1.2;
+}
+
+std::vector<sdk::EvolvedField> SphHydro::evolved_fields() const {
+  std::vector<sdk::EvolvedField> out{{field::internal_energy.name, field::internal_energy_rate.name}};
+  if (!options_.summation) out.push_back({field::density.name, field::density_rate.name});
+  return out;
+}
+
+void SphHydro::declare_fields(sdk::ParticleStore& store) {
+  for (const auto* f : {&field::density, &field::internal_energy, &field::pressure, &field::sound_speed,
+                        &field::smoothing_length, &field::internal_energy_rate, &field::signal_speed, &field::material})
+    store.declare(*f);
+  if (!options_.summation) store.declare(field::density_rate);
+  if (options_.balsara) {
+    store.declare(field::balsara);
+    store.declare(field::velocity_divergence);
+  }
+  if (options_.xsph > 0) store.declare(xsph_field);
+}
+
+void SphHydro::setup(sdk::ParticleStore& store, const sdk::SceneInfo& scene) {
+  domain_ = scene.domain;
+  h_max_ = options_.h_max > 0 ? options_.h_max : options_.h_max_factor * scene.spacing;
+  if (!(h_max_ > 0))
+    throw sdk::InputError(std::string(kLabel) + ": no h_max: set physics.hydro.h_max (the scene has no node spacing)");
+  // In a periodic box a kernel must not reach two images of one neighbour: h_max is capped so
+  // that the support stays below half the shortest periodic edge.
+  for (int k = 0; k < 3; ++k)
+    if (domain_.periodic[k]) {
+      const double cap = 0.499 * domain_.length(k) / bindings_.kernel.support();
+      if (cap < h_max_) {
+        sdk::log::info(std::string(kLabel) + ": h_max lowered from " + fmt(h_max_) + " m to " + fmt(cap) +
+                       " m so that kernels stay within half the periodic box");
+        h_max_ = cap;
+      }
+    }
+  if (options_.h_min > h_max_)
+    throw sdk::InputError(std::string(kLabel) + ": h_min (" + fmt(options_.h_min) + " m) is above h_max (" + fmt(h_max_) + " m)");
+  // First smoothing lengths from the initial densities; summation refines them in compute().
+  auto h = store.real(field::smoothing_length.name);
+  const auto m = store.real(field::mass.name);
+  const auto rho = store.real(field::density.name);
+  bool fresh = true;  // a restart brings its smoothing lengths along
+  for (double v : h)
+    if (v > 0) { fresh = false; break; }
+  if (fresh)
+    for (std::size_t i = 0; i < h.size(); ++i)
+      h[i] = std::clamp(eta_ * std::cbrt(m[i] / rho[i]), options_.h_min, h_max_);
+  min_h_ = h.empty() ? 0.0 : *std::min_element(h.begin(), h.end());
+}
+
+void SphHydro::tie_h_to_density(sdk::ParticleStore& store) {
+  auto h = store.real(field::smoothing_length.name);
+  auto rho = store.real(field::density.name);
+  const auto m = store.real(field::mass.name);
+  const double hmax3 = h_max_ * h_max_ * h_max_, eta = eta_, hmin = options_.h_min, hmax = h_max_;
+  const std::size_t n = h.size();
+  double lo = std::numeric_limits<double>::infinity();
+#pragma omp parallel for schedule(static) reduction(min : lo)
+  for (std::size_t i = 0; i < n; ++i) {
+    rho[i] = std::max(rho[i], m[i] / hmax3);  // seed A4
+    h[i] = std::clamp(eta * std::cbrt(m[i] / rho[i]), hmin, hmax);
+    lo = std::min(lo, h[i]);
+  }
+  min_h_ = n ? lo : 0.0;
+}
+
+void SphHydro::constrain(sdk::ParticleStore& store) {
+  if (!options_.summation) {
+    tie_h_to_density(store);
+    return;
+  }
+  const auto h = store.real(field::smoothing_length.name);
+  min_h_ = h.empty() ? 0.0 : *std::min_element(h.begin(), h.end());
+}
+
+// Summation density with h = eta (m_i / rho_i)^(1/3): per particle, solve
+//   F(h) = sum_j m_j w(r_ij / h) - m_i eta^3 = 0        (rho h^3 = m eta^3; w = h^3 W, self included)
+// by Newton's method safeguarded by bisection; F increases with h. Candidates are gathered out
+// to kGrow times the support of the current h; a particle whose root lies beyond is moved to
+// the edge and gathered again in the next round.
+void SphHydro::solve_smoothing_lengths(sdk::ParticleStore& store) {
+  const auto x = store.vec3(field::position.name);
+  const auto m = store.real(field::mass.name);
+  auto h = store.real(field::smoothing_length.name);
+  auto rho = store.real(field::density.name);
+  const std::size_t n = h.size();
+  const sdk::KernelTable& kernel = bindings_.kernel;
+  const double support = kernel.support(), eta3 = eta_ * eta_ * eta_, hmin = options_.h_min, hmax = h_max_;
+  std::vector<char> done(n, 0);
+  radius_.resize(n);
+  for (int round = 0; round < kRounds; ++round) {
+    double rmax = 0;
+    std::size_t pending = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      radius_[i] = done[i] ? 0.0 : support * std::min(h[i] * kGrow, hmax);
+      rmax = std::max(rmax, radius_[i]);
+      pending += !done[i];
+    }
+    if (pending == 0) break;
+    search_.build(x, round == 0 ? typical_radius(radius_) : rmax, domain_);
+    search_.gather(x, radius_, list_);
+    const bool periodic = domain_.any_periodic();
+    kernel.dispatch([&](auto p) {
+      constexpr int P = decltype(p)::value;
+      const double w0 = kernel.w_q<P>(0.0);
+#pragma omp parallel
+      {
+        std::vector<double> r, mj;
+#pragma omp for schedule(dynamic, 64)
+        for (std::size_t i = 0; i < n; ++i) {
+          if (done[i]) continue;
+          r.clear();
+          mj.clear();
+          for (std::int64_t s = list_.offset[i]; s < list_.offset[i + 1]; ++s) {
+            const std::uint32_t j = list_.index[s];
+            double dx = x.x[i] - x.x[j], dy = x.y[i] - x.y[j], dz = x.z[i] - x.z[j];
+            if (periodic) domain_.nearest_image(dx, dy, dz);
+            r.push_back(std::sqrt(dx * dx + dy * dy + dz * dz));
+            mj.push_back(m[j]);
+          }
+          const double target = m[i] * eta3;
+          auto F = [&](double hh, double& dF) {
+            const double inv = 1.0 / hh;
+            double f = m[i] * w0 - target, d = 0;
+            for (std::size_t t = 0; t < r.size(); ++t) {
+              double w, dw;
+              const double q = r[t] * inv;
+              kernel.w_dw_q<P>(q, w, dw);
+              f += mj[t] * w;
+              d -= mj[t] * dw * q * inv;  // d w(r/h)/dh = -w'(q) q / h
+            }
+            dF = d;
+            return f;
+          };
+          const double reach = std::min(h[i] * kGrow, hmax);  // candidates are complete up to here
+          double lo = std::max(hmin, h[i] / kGrow), hi = reach, dF = 0;
+          if (lo >= hi) lo = hi;
+          const double f_hi = F(hi, dF);
+          double hh;
+          if (f_hi < 0) {
+            hh = hi;  // too few neighbours: grow (and gather again, unless capped at h_max)
+            done[i] = hi >= hmax;
+          } else if (F(lo, dF) > 0) {
+            hh = lo;  // too many: shrink (the candidates stay complete), unless at h_min
+            done[i] = lo <= hmin;
+          } else {
+            hh = std::clamp(h[i], lo, hi);
+            for (int it = 0; it < 60; ++it) {
+              const double f = F(hh, dF);
+              if (f > 0) hi = hh; else lo = hh;
+              double next = dF > 0 ? hh - f / dF : 0.5 * (lo + hi);
+              if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+              const bool converged = std::abs(next - hh) <= kTolerance * hh || hi - lo <= kTolerance * hh;
+              hh = next;
+              if (converged) break;
+            }
+            done[i] = 1;
+          }
+          h[i] = hh;
+          double unused;
+          rho[i] = (F(hh, unused) + target) / (hh * hh * hh);
+        }
+      }
+    });
+  }
+  std::size_t unconverged = 0;
+  for (std::size_t i = 0; i < n; ++i) unconverged += !done[i];
+  if (unconverged)
+    sdk::log::warn(std::string(kLabel) + ": " + std::to_string(unconverged) +
+                   " smoothing lengths did not converge in " + std::to_string(kRounds) + " neighbour gathers");
+  const double hmax3 = hmax * hmax * hmax;
+  double lo = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    rho[i] = std::max(rho[i], m[i] / hmax3);  // seed A4
+    lo = std::min(lo, h[i]);
+  }
+  min_h_ = n ? lo : 0.0;
+}
+
+SphArrays SphHydro::arrays(sdk::ParticleStore& store) {
+  SphArrays a;
+  a.n = store.size();
+  const auto x = store.vec3(field::position.name);
+  const auto v = store.vec3(field::velocity.name);
+  auto acc = store.vec3(field::acceleration.name);
+  a.x = x.x, a.y = x.y, a.z = x.z;
+  a.vx = v.x, a.vy = v.y, a.vz = v.z;
+  a.m = store.real(field::mass.name).data();
+  a.rho = store.real(field::density.name).data();
+  a.P = store.real(field::pressure.name).data();
+  a.c = store.real(field::sound_speed.name).data();
+  a.h = store.real(field::smoothing_length.name).data();
+  if (options_.balsara) a.balsara = store.real(field::balsara.name).data();
+  a.ax = acc.x, a.ay = acc.y, a.az = acc.z;
+  a.du = store.real(field::internal_energy_rate.name).data();
+  if (!options_.summation) a.drho = store.real(field::density_rate.name).data();
+  a.vsig = store.real(field::signal_speed.name).data();
+  if (options_.xsph > 0) {
+    auto s = store.vec3(xsph_field.name);
+    a.xsph_x = s.x, a.xsph_y = s.y, a.xsph_z = s.z;
+  }
+  return a;
+}
+
+void SphHydro::compute(sdk::ParticleStore& store, const sdk::StepInfo& /*step*/) {
+  if (options_.summation) solve_smoothing_lengths(store);
+  evaluate_eos_by_material(bindings_.eos, store.integer(field::material.name), store.real(field::density.name),
+                           store.real(field::internal_energy.name), store.real(field::pressure.name),
+                           store.real(field::sound_speed.name), eos_scratch_);
+  const auto x = store.vec3(field::position.name);
+  const auto h = store.real(field::smoothing_length.name);
+  const std::size_t n = h.size();
+  const sdk::KernelTable& kernel = bindings_.kernel;
+  radius_.resize(n);
+  double rmax = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    radius_[i] = kernel.support() * h[i];
+    rmax = std::max(rmax, radius_[i]);
+  }
+  if (n == 0) return;
+  search_.build(x, typical_radius(radius_), domain_);
+  search_.symmetric(x, radius_, list_);
+  const SphArrays a = arrays(store);
+  const SphCoefficients k{options_.alpha, options_.beta, options_.xsph};
+  const bool periodic = domain_.any_periodic();
+  kernel.dispatch([&](auto p) {
+    constexpr int P = decltype(p)::value;
+    if (options_.balsara) {
+      double* divv = store.real(field::velocity_divergence.name).data();
+      double* f = store.real(field::balsara.name).data();
+      if (periodic) balsara_factors<P, true>(kernel, domain_, list_, a, divv, f);
+      else balsara_factors<P, false>(kernel, domain_, list_, a, divv, f);
+    }
+    if (periodic) forces<P, true>(kernel, domain_, list_, a, k);
+    else forces<P, false>(kernel, domain_, list_, a, k);
+  });
+}
+
+std::string SphHydro::drift_velocity() const { return options_.xsph > 0 ? xsph_field.name : std::string{}; }
+
+std::string SphHydro::approximations() const {
+  return options_.xsph > 0 ? "XSPH drift with eps = " + fmt(options_.xsph) + " (positions move with a smoothed velocity)" : "";
+}
+
+}  // namespace ejecta::plugins::sph

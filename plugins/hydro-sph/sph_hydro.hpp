@@ -1,0 +1,67 @@
+#pragma once
+// hydro.sph: standard (isotropic) smoothed particle hydrodynamics with the choices of the
+// seed's study (Appendix A): density by the continuity equation (or by summation), symmetric
+// momentum and energy equations, Monaghan artificial viscosity with an optional Balsara switch,
+// optional XSPH, and smoothing lengths tied to the density, h = eta (m / rho)^(1/3), limited by
+// h_min and h_max with the density floor rho_min = m / h_max^3 (seed A4). The pair loops live
+// in sph_loops.hpp.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ejecta/sdk/hydro.hpp"
+#include "ejecta/sdk/neighbours.hpp"
+#include "ejecta/sdk/parameters.hpp"
+#include "sph_loops.hpp"
+
+namespace ejecta::plugins::sph {
+
+struct SphOptions {
+  bool summation = false;      // density: summation instead of the continuity equation
+  double eta = 0.0;            // h / (m / rho)^(1/3); 0: the kernel's recommended value
+  double h_max = 0.0;          // [m]; 0: h_max_factor x the initial node spacing
+  double h_max_factor = 4.0;
+  double h_min = 0.0;          // [m]
+  double alpha = 1.0, beta = 2.0;
+  bool balsara = false;
+  double xsph = 0.0;
+};
+
+class SphHydro final : public sdk::Hydro {
+ public:
+  static constexpr const char* name = "sph";
+  static sdk::ParameterSchema schema();
+
+  explicit SphHydro(const sdk::Parameters& parameters);
+  explicit SphHydro(const SphOptions& options);
+
+  void bind(sdk::HydroBindings bindings) override;
+  std::vector<sdk::EvolvedField> evolved_fields() const override;
+  void declare_fields(sdk::ParticleStore& store) override;
+  void setup(sdk::ParticleStore& store, const sdk::SceneInfo& scene) override;
+  void constrain(sdk::ParticleStore& store) override;
+  void compute(sdk::ParticleStore& store, const sdk::StepInfo& step) override;
+  double smoothing_length() const override { return min_h_; }
+  std::string drift_velocity() const override;
+  std::string approximations() const override;
+
+  const SphOptions& options() const { return options_; }
+  double h_max() const { return h_max_; }
+  double eta() const { return eta_; }
+
+ private:
+  void solve_smoothing_lengths(sdk::ParticleStore& store);  // summation density
+  void tie_h_to_density(sdk::ParticleStore& store);         // continuity density
+  SphArrays arrays(sdk::ParticleStore& store);
+
+  SphOptions options_;
+  sdk::HydroBindings bindings_;
+  sdk::Domain domain_;
+  double eta_ = 0.0, h_max_ = 0.0, min_h_ = 0.0;
+  sdk::NeighbourSearch search_;
+  sdk::NeighbourList list_;
+  std::vector<std::vector<double>> eos_scratch_;
+  std::vector<double> radius_;
+};
+
+}  // namespace ejecta::plugins::sph

@@ -1,0 +1,125 @@
+#include "courant_criterion.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <span>
+#include <string>
+
+#include "ejecta/sdk/error.hpp"
+#include "ejecta/sdk/fields.hpp"
+#include "ejecta/sdk/units.hpp"
+
+namespace ejecta::plugins::timestep {
+namespace {
+
+constexpr const char* kLabel = "timestep.courant";
+
+std::string format_real(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+CourantCriterionOptions options_from(const sdk::Parameters& p) {
+  CourantCriterionOptions o;
+  o.factor = p.real("factor");
+  return o;
+}
+
+// " (id 42)" when the store carries particle ids, for the error message.
+std::string particle_id(const sdk::ParticleStore& store, std::int64_t i) {
+  if (!store.has(sdk::field::id.name)) return {};
+  return " (id " + std::to_string(store.integer(sdk::field::id.name)[static_cast<std::size_t>(i)]) + ")";
+}
+
+// A signal speed that can neither vote nor abstain: NaN, infinite or negative.
+bool bad_signal_speed(double v) { return !(std::isfinite(v) && v >= 0.0); }
+// A voting particle (v_sig > 0) needs a finite, positive smoothing length.
+bool bad_smoothing_length(double h) { return !(std::isfinite(h) && h > 0.0); }
+
+}  // namespace
+
+sdk::ParameterSchema CourantCriterion::schema() {
+  sdk::ParameterSchema s;
+  s.real("factor", sdk::dim::none,
+         "Courant number C of dt = C min_i h_i / v_sig,i, with v_sig,i the largest pairwise signal "
+         "speed over the neighbours (Monaghan 1997, includes the viscosity); particles with "
+         "v_sig = 0 do not vote")
+      .def(0.3)
+      .positive()
+      .max(1.0);
+  return s;
+}
+
+CourantCriterion::CourantCriterion(const sdk::Parameters& parameters)
+    : CourantCriterion(options_from(parameters)) {}
+
+CourantCriterion::CourantCriterion(const CourantCriterionOptions& options) : options_(options) {
+  if (!(std::isfinite(options_.factor) && options_.factor > 0.0 && options_.factor <= 1.0))
+    throw sdk::InputError(std::string(kLabel) + ": factor must satisfy 0 < factor <= 1, got " +
+                          format_real(options_.factor));
+}
+
+void CourantCriterion::declare_fields(sdk::ParticleStore& /*store*/) {
+  // Nothing: the hydro solver declares smoothing_length and signal_speed (see setup).
+}
+
+void CourantCriterion::setup(sdk::ParticleStore& store, const sdk::SceneInfo& /*scene*/) {
+  if (!store.has(sdk::field::smoothing_length.name) || !store.has(sdk::field::signal_speed.name))
+    throw sdk::InputError(std::string(kLabel) +
+                          ": needs a hydro solver (physics.hydro): the signal speed comes from it");
+}
+
+double CourantCriterion::vote(const sdk::ParticleStore& store,
+                              const sdk::TimestepContext& /*ctx*/) {
+  // One lookup per vote (per step), none per particle.
+  const std::span<const double> h_span = store.real(sdk::field::smoothing_length.name);
+  const std::span<const double> v_span = store.real(sdk::field::signal_speed.name);
+  const auto n = static_cast<std::int64_t>(v_span.size());
+  const double* __restrict h = h_span.data();
+  const double* __restrict v_sig = v_span.data();
+
+  // min h / v_sig over the particles with v_sig > 0; a NaN never wins a min comparison, so bad
+  // values are counted separately and named below, off the hot path.
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  double t_min = inf;
+  std::int64_t bad = 0;
+#pragma omp parallel for schedule(static) reduction(min : t_min) reduction(+ : bad)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const double vi = v_sig[i];
+    const bool votes = vi > 0.0;
+    bad += (bad_signal_speed(vi) || (votes && bad_smoothing_length(h[i]))) ? 1 : 0;
+    const double t = votes ? h[i] / vi : inf;
+    t_min = t < t_min ? t : t_min;
+  }
+
+  if (bad > 0) {
+    for (std::int64_t i = 0; i < n; ++i) {
+      const double vi = v_sig[i];
+      std::string what;
+      if (bad_signal_speed(vi))
+        what = "signal speed " + format_real(vi) + " m s^-1 (smoothing length " + format_real(h[i]) + " m)";
+      else if (vi > 0.0 && bad_smoothing_length(h[i]))
+        what = "smoothing length " + format_real(h[i]) + " m (signal speed " + format_real(vi) + " m s^-1)";
+      else
+        continue;
+      throw sdk::RuntimeError(std::string(kLabel) + ": particle " + std::to_string(i) +
+                              particle_id(store, i) + " has " + what +
+                              "; no Courant step h / v_sig can be derived from it");
+    }
+  }
+  last_crossing_time_ = t_min;
+
+  // Nobody voted (no particle has a neighbour moving or sounding): +infinity, the "no vote".
+  if (t_min == inf) return inf;
+
+  const double dt = options_.factor * t_min;
+  if (!(dt > 0.0))
+    throw sdk::RuntimeError(std::string(kLabel) + ": time step underflows to " + format_real(dt) +
+                            " s (min h / v_sig = " + format_real(t_min) + " s)");
+  return dt;
+}
+
+}  // namespace ejecta::plugins::timestep
