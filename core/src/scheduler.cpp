@@ -205,6 +205,9 @@ RunResult Scheduler::run(const std::optional<fs::path>& restart) {
     std::vector<double> half;
   };
   std::vector<Evolved> evolved;
+  std::vector<double> v_half_store(sim_.hydro() ? 3 * n : 0);
+  const sdk::Vec3Span v_half{v_half_store.data(), v_half_store.data() + (v_half_store.empty() ? 0 : n),
+                             v_half_store.data() + (v_half_store.empty() ? 0 : 2 * n), n};
   sdk::Hydro* hydro = sim_.hydro();
   if (hydro)
     for (const auto& e : hydro->evolved_fields())
@@ -259,7 +262,20 @@ RunResult Scheduler::run(const std::optional<fs::path>& restart) {
           f[i] = h[i] + half * r[i];
         }
       }
-      if (hydro) hydro->constrain(store);
+      if (hydro) {
+        // Rates that depend on velocity (viscosity, du/dt, drho/dt) see v predicted to t + dt,
+        // not the half-step value (Springel 2005, Gadget-2, section 4): energy exchange between
+        // kinetic and internal energy is then time-centred. The closing kick starts again from
+        // the half-step velocity kept here.
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+          v_half.x[i] = v.x[i], v_half.y[i] = v.y[i], v_half.z[i] = v.z[i];
+          v.x[i] += half * a.x[i];
+          v.y[i] += half * a.y[i];
+          v.z[i] += half * a.z[i];
+        }
+        hydro->constrain(store);
+      }
     }
     const double t_new = vote.by == "end_time" ? end_time_
                          : vote.by == "output" ? static_cast<double>(snapshot_tick_) * snapshot_every_
@@ -268,11 +284,20 @@ RunResult Scheduler::run(const std::optional<fs::path>& restart) {
     sim_.compute_rates(next);
     {
       PhaseTimer timer(sim_.timings(), "integrate");
+      if (hydro) {
 #pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) {  // closing kick
-        v.x[i] += half * a.x[i];
-        v.y[i] += half * a.y[i];
-        v.z[i] += half * a.z[i];
+        for (std::size_t i = 0; i < n; ++i) {  // closing kick from the half-step velocity
+          v.x[i] = v_half.x[i] + half * a.x[i];
+          v.y[i] = v_half.y[i] + half * a.y[i];
+          v.z[i] = v_half.z[i] + half * a.z[i];
+        }
+      } else {
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {  // closing kick
+          v.x[i] += half * a.x[i];
+          v.y[i] += half * a.y[i];
+          v.z[i] += half * a.z[i];
+        }
       }
       for (auto& e : evolved) {
         double* f = e.value;

@@ -4,20 +4,24 @@
 # A tube periodic in x, y and z: the interface at x = 0 is the one compared; the second one, at
 # x = +-1, sends its waves into |x| > 0.6, outside the compared region |x| < 0.5. Equal-mass
 # particles: the lattice spacing doubles across the interface (density ratio 8).
-# 100 particles per unit length on the left ("~100 per half-length"); resolution studies set
-# bodies.left.nodes_across and bodies.right.nodes_across (half of it) with --set.
+# 100 particles per unit length on the left ("~100 per half-length"). eta = 1.5 (113
+# neighbours): behind the rarefaction the lattice is stretched twofold along x only, and with
+# the cubic spline's usual eta = 1.2 an x neighbour pair then barely overlaps, biasing the
+# density of the star region high by 10 % (density L1 0.029; 0.0083 at eta = 1.5). Resolution
+# studies scale bodies.*.nodes_across and the tube's cross-section (16 left spacings) together:
+# tests/integration/test_verification.cpp does so at 25 and 50 per unit length.
 schema_version: 1
 domain:
   periodic: xyz
-  lower: [-1, -0.06, -0.06]
-  upper: [1, 0.06, 0.06]
+  lower: [-1, -0.08, -0.08]
+  upper: [1, 0.08, 0.08]
 materials:
   gas: {eos: ideal-gas, gamma: 1.4}
 bodies:
   left:
     material: gas
     shape: box
-    size: [1, 0.12, 0.12]
+    size: [1, 0.16, 0.16]
     position: [-0.5, 0, 0]
     density: 1
     internal_energy: 2.5   # P = (gamma - 1) rho u = 1
@@ -26,14 +30,14 @@ bodies:
   right:
     material: gas
     shape: box
-    size: [1, 0.12, 0.12]
+    size: [1, 0.16, 0.16]
     position: [0.5, 0, 0]
     density: 0.125
     internal_energy: 2     # P = 0.1
     placer: grid
     nodes_across: 50
 physics:
-  hydro: {solver: sph, density: summation}
+  hydro: {solver: sph, density: summation, eta: 1.5}
 timestep:
   courant: {factor: 0.3}
 run:

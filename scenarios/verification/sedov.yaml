@@ -1,0 +1,32 @@
+# Sedov-Taylor point explosion in 3D: gamma = 5/3, uniform gas of density 1 at (almost) zero
+# pressure, E = 1 deposited in the nodes within 0.06 of the centre. The shock radius follows
+# R = xi0 (E t^2 / rho)^(1/5) with xi0 = 1.15167 (Sedov 1959; Kamm & Timmes 2007), 0.347 at
+# t = 0.05; total energy is conserved.
+#   ejecta run scenarios/verification/sedov.yaml && ejecta verify sedov output/sedov
+# A periodic unit box of 32^3 nodes; the shock stays well inside it.
+schema_version: 1
+domain:
+  periodic: xyz
+  lower: [-0.5, -0.5, -0.5]
+  upper: [0.5, 0.5, 0.5]
+materials:
+  gas: {eos: ideal-gas, gamma: 1.6666666666666667}
+bodies:
+  gas:
+    material: gas
+    shape: box
+    size: [1, 1, 1]
+    density: 1
+    internal_energy: 1.5e-5   # P = 1e-5
+    blast_energy: 1
+    blast_radius: 0.06
+    placer: grid
+    nodes_across: 32
+physics:
+  hydro: {solver: sph, density: summation}
+timestep:
+  courant: {factor: 0.3}
+run:
+  end_time: 0.05
+output:
+  snapshot_every: 0.025

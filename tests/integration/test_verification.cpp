@@ -1,0 +1,101 @@
+// The verification problems of scenarios/verification/, run through the CLI exactly as a user
+// would (`ejecta run`, then `ejecta verify`), in short forms that fit CI. The full-resolution
+// runs whose numbers docs/verification.md quotes are the VerificationLong.* tests, excluded from
+// the presets' test runs (run them with `cd build/release && ctest -R VerificationLong`).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "test_support.hpp"
+
+namespace fs = std::filesystem;
+using namespace ejecta::test;
+
+namespace {
+
+// Runs a verification scenario with --set overrides, then its checker; returns the checker's JSON.
+nlohmann::json run_and_verify(const std::string& scenario, const std::string& problem,
+                              const std::vector<std::string>& sets, int expected_exit = 0) {  // -1: either
+  const fs::path out = scratch_dir() / problem;
+  std::vector<std::string> args{"run", source_path("scenarios/verification/" + scenario).string(), "--out", out.string()};
+  for (const auto& s : sets) args.insert(args.end(), {"--set", s});
+  const CommandResult run = run_cli(args);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  const CommandResult check = run_cli({"verify", problem, out.string(), "--json"});
+  if (expected_exit >= 0) EXPECT_EQ(check.exit_code, expected_exit) << check.out << check.err;
+  const auto start = check.out.find('{');
+  if (start == std::string::npos) {
+    ADD_FAILURE() << "no JSON from ejecta verify: " << check.out << check.err;
+    return {};
+  }
+  return nlohmann::json::parse(check.out.substr(start));
+}
+
+double metric(const nlohmann::json& j, const std::string& name) {
+  for (const auto& m : j.at("metrics"))
+    if (m.at("name") == name) return m.at("value").get<double>();
+  ADD_FAILURE() << "no metric " << name << " in " << j.dump();
+  return 0;
+}
+
+// Sod at n particles per unit length on the left; the cross-section scales with the spacing
+// (16 left spacings) so that the kernels always fit the periodic box.
+std::vector<std::string> sod_at(int n) {
+  const double w = 16.0 / n;
+  auto vec = [](double a, double b) { return "[" + std::to_string(a) + "," + std::to_string(b) + "," + std::to_string(b) + "]"; };
+  return {"bodies.left.nodes_across=" + std::to_string(n), "bodies.right.nodes_across=" + std::to_string(n / 2),
+          "bodies.left.size=" + vec(1, w), "bodies.right.size=" + vec(1, w), "domain.lower=" + vec(-1, -w / 2),
+          "domain.upper=" + vec(1, w / 2)};
+}
+
+TEST(Verification, SodDensityErrorFallsWithResolution) {
+  // Short form: 20 and 40 particles per unit length (the full problem uses 100). The L1 error
+  // must fall, at an observed order above 0.5 (SPH with artificial viscosity converges at
+  // about first order on shocks).
+  const auto coarse = run_and_verify("sod.yaml", "sod", sod_at(20), -1);
+  const double l1_coarse = metric(coarse, "density_l1");
+  const auto fine = run_and_verify("sod.yaml", "sod", sod_at(40), -1);
+  const double l1_fine = metric(fine, "density_l1");
+  const double order = std::log2(l1_coarse / l1_fine);
+  std::printf("Sod density L1: %.4g (20/length), %.4g (40/length), observed order %.2f\n", l1_coarse, l1_fine, order);
+  EXPECT_GT(order, 0.5);
+  EXPECT_LT(l1_fine, 0.03);
+}
+
+TEST(Verification, TillotsonSlabStaysStatic) {
+  const auto j = run_and_verify("tillotson_static.yaml", "static", {});
+  EXPECT_EQ(metric(j, "max_speed_over_sound_speed"), 0.0);
+}
+
+TEST(Verification, TillotsonShockMatchesRankineHugoniot) {
+  const auto j = run_and_verify("tillotson_shock.yaml", "shock", {});
+  EXPECT_LT(metric(j, "plateau_density_rel_error"), 0.05);
+  EXPECT_LT(metric(j, "plateau_pressure_rel_error"), 0.05);
+}
+
+TEST(Verification, PureHydroConservesMomentumToRoundOff) {
+  // The planar shock again, checked for linear momentum (zero in total, so the drift is
+  // normalised by sum m |v|): the pair forces are antisymmetric bit for bit.
+  const fs::path out = scratch_dir() / "shock";
+  const CommandResult run = run_cli({"run", source_path("scenarios/verification/tillotson_shock.yaml").string(), "--out", out.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const CommandResult check = run_cli({"verify", "momentum", out.string()});
+  EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+}
+
+TEST(VerificationLong, SodAt100PerLength) {
+  const auto j = run_and_verify("sod.yaml", "sod", {});
+  EXPECT_LT(metric(j, "density_l1"), 1.5e-2);
+}
+
+TEST(VerificationLong, SedovAt32Cubed) {
+  const auto j = run_and_verify("sedov.yaml", "sedov", {});
+  EXPECT_LT(metric(j, "shock_radius_rel_error"), 0.03);
+  EXPECT_LT(metric(j, "energy_drift"), 5e-4);
+}
+
+}  // namespace
