@@ -5,6 +5,7 @@
 
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <map>
 
 #include "test_support.hpp"
@@ -45,22 +46,34 @@ std::vector<std::string> common_args(const fs::path& out) {
           "--set", "bodies.sphere.nodes_across=8", "--set", "output.snapshot_every=0.05 t_ff",
           "--set", "run.checkpoint_every=10"};
 }
-}  // namespace
 
-TEST(Restart, TwoLegsAreBitwiseIdenticalToOneRun) {
+// The planar Tillotson shock at low resolution: a hydro run with evolved u (and rho), rates,
+// smoothing lengths and signal speeds, in a domain periodic along y and z.
+std::vector<std::string> hydro_args(const fs::path& out, const std::vector<std::string>& sets) {
+  std::vector<std::string> args{"run", source_path("scenarios/verification/tillotson_shock.yaml").string(), "--quiet",
+                                "--out", out.string(), "--set", "bodies.left.nodes_across=20", "--set",
+                                "bodies.right.nodes_across=20", "--set", "output.snapshot_every=5e-7 s", "--set",
+                                "run.checkpoint_every=10"};
+  for (const auto& s : sets) args.insert(args.end(), {"--set", s});
+  return args;
+}
+
+// Runs 24 steps in one go into a/, and 10 steps + restart + 14 into b/, then compares every
+// snapshot dataset byte for byte, diagnostics.csv and the time-series XDMF.
+void expect_bitwise_restart(const std::function<std::vector<std::string>(const fs::path&)>& make_args) {
   const fs::path dir = scratch_dir(), a = dir / "a", b = dir / "b";
-  auto args = common_args(a);
+  auto args = make_args(a);
   args.insert(args.end(), {"--set", "run.max_steps=24"});
   auto ra = run_cli(args);
   ASSERT_EQ(ra.exit_code, 0) << ra.err;
 
-  args = common_args(b);
+  args = make_args(b);
   args.insert(args.end(), {"--set", "run.max_steps=10"});
   auto rb1 = run_cli(args);
   ASSERT_EQ(rb1.exit_code, 0) << rb1.err;
   const fs::path checkpoint = b / "checkpoint_00000010.h5";
   ASSERT_TRUE(fs::exists(checkpoint));
-  args = common_args(b);
+  args = make_args(b);
   args.insert(args.end(), {"--set", "run.max_steps=24", "--restart", checkpoint.string()});
   auto rb2 = run_cli(args);
   ASSERT_EQ(rb2.exit_code, 0) << rb2.err;
@@ -82,6 +95,19 @@ TEST(Restart, TwoLegsAreBitwiseIdenticalToOneRun) {
   }
   EXPECT_EQ(read_text(a / "diagnostics.csv"), read_text(b / "diagnostics.csv"));
   EXPECT_EQ(read_text(a / "snapshots.xmf"), read_text(b / "snapshots.xmf"));
+}
+}  // namespace
+
+TEST(Restart, TwoLegsAreBitwiseIdenticalToOneRun) { expect_bitwise_restart(common_args); }
+
+TEST(Restart, HydroWithContinuityDensityRestartsBitwise) {
+  expect_bitwise_restart([](const fs::path& out) { return hydro_args(out, {}); });
+}
+
+TEST(Restart, HydroWithSummationBalsaraAndXsphRestartsBitwise) {
+  expect_bitwise_restart([](const fs::path& out) {
+    return hydro_args(out, {"physics.hydro.density=summation", "physics.hydro.balsara=true", "physics.hydro.xsph=0.5"});
+  });
 }
 
 TEST(Restart, RefusesAFileThatIsNotACheckpoint) {
