@@ -6,6 +6,8 @@
 #include <numeric>
 #include <string>
 
+#include <omp.h>
+
 #include "ejecta/sdk/error.hpp"
 
 namespace ejecta::sdk {
@@ -97,6 +99,13 @@ void NeighbourSearch::build(ConstVec3Span x, double cell_size, const Domain& dom
   sorted_.resize(n_);
   std::vector<std::int64_t> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n_; ++i) sorted_[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+  sx_.resize(n_), sy_.resize(n_), sz_.resize(n_), rank_.resize(n_);
+#pragma omp parallel for schedule(static)
+  for (std::size_t s = 0; s < n_; ++s) {
+    const std::uint32_t i = sorted_[s];
+    sx_[s] = x.x[i], sy_[s] = x.y[i], sz_[s] = x.z[i];
+    rank_[i] = static_cast<std::uint32_t>(s);
+  }
 }
 
 void NeighbourSearch::query(ConstVec3Span x, std::span<const double> radius, NeighbourList& out) const {
@@ -112,62 +121,114 @@ void NeighbourSearch::query(ConstVec3Span x, std::span<const double> radius, Nei
                          std::to_string(domain_.length(k)) +
                          " m): a particle would meet two images of one neighbour; enlarge the box or lower h_max");
   out.offset.assign(n_ + 1, 0);
-  // Two passes (count, then fill) keep the lists in a fixed order whatever the thread count.
-  for (int pass = 0; pass < 2; ++pass) {
-#pragma omp parallel for schedule(dynamic, 256)
-    for (std::size_t i = 0; i < n_; ++i) {
-      const double xi = x.x[i], yi = x.y[i], zi = x.z[i];
+  if (domain_.any_periodic()) scan<true>(radius, out);
+  else scan<false>(radius, out);
+}
+
+// One pass: each thread takes a contiguous block of particles and appends their neighbours to
+// a buffer of its own; the blocks are then copied into place in particle order, so the lists
+// are the same for any thread count. Candidates are read from the coordinates copied in cell
+// order at build time (contiguous within a cell), not through the particle index.
+template <bool Periodic>
+void NeighbourSearch::scan(std::span<const double> radius, NeighbourList& out) const {
+  const int max_threads = omp_get_max_threads();
+  // Kept between calls: reallocating (and page-faulting) ~n x 64 entries per query cost a
+  // quarter of the search time.
+  auto& local = local_;
+  if (local.size() < static_cast<std::size_t>(max_threads)) local.resize(static_cast<std::size_t>(max_threads));
+  std::vector<std::size_t> block(static_cast<std::size_t>(max_threads) + 1, n_);
+  int used = 1;
+#pragma omp parallel
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+#pragma omp single
+    used = nt;
+    const std::size_t lo_i = n_ * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
+    const std::size_t hi_i = n_ * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
+    block[static_cast<std::size_t>(t)] = lo_i;
+    auto& buf = local[static_cast<std::size_t>(t)];
+    buf.clear();
+    for (std::size_t i = lo_i; i < hi_i; ++i) {
+      const std::size_t first = buf.size();
       const double reach = radius[i];
-      if (!(reach > 0)) {  // a zero radius gathers nothing (particles left out of a query)
-        if (pass == 0) out.offset[i + 1] = 0;
-        continue;
-      }
-      std::int64_t lo[3], hi[3];
-      bool wrap[3];
-      const double p[3] = {xi, yi, zi};
-      for (int k = 0; k < 3; ++k) {
-        lo[k] = static_cast<std::int64_t>(std::floor((p[k] - reach - origin_[k]) / width_[k]));
-        hi[k] = static_cast<std::int64_t>(std::floor((p[k] + reach - origin_[k]) / width_[k]));
-        wrap[k] = false;
-        if (!domain_.periodic[k]) {
-          lo[k] = std::max<std::int64_t>(0, lo[k]);
-          hi[k] = std::min<std::int64_t>(dims_[k] - 1, hi[k]);
-        } else if (hi[k] - lo[k] + 1 >= dims_[k]) {
-          // A periodic axis the search spans whole: every cell once, no wrapping. (Not a clamp of
-          // [lo, hi]: a range such as [-1, 0] over 2 cells must still visit cell 1, the image of -1.)
-          lo[k] = 0;
-          hi[k] = dims_[k] - 1;
-        } else {
-          wrap[k] = true;  // fewer cells than the period: each visited once after wrapping
+      if (reach > 0) {  // a zero radius gathers nothing (particles left out of a query)
+        const double xi = sx_[rank_[i]], yi = sy_[rank_[i]], zi = sz_[rank_[i]];
+        const double reach2 = reach * reach;
+        // Per axis: open (clamped to the grid), wrapped (a visited cell's image is known from
+        // its unwrapped index, so the shift is added per cell), or spanned whole (a periodic
+        // axis with fewer cells than the search needs: every cell once, and the nearest image
+        // taken per candidate). Not a clamp in the last case: a range such as [-1, 0] over 2
+        // cells must still visit cell 1, the image of -1.
+        enum Mode { open, wrapped, whole };
+        std::int64_t lo[3], hi[3];
+        Mode mode[3];
+        const double p[3] = {xi, yi, zi};
+        for (int k = 0; k < 3; ++k) {
+          lo[k] = static_cast<std::int64_t>(std::floor((p[k] - reach - origin_[k]) / width_[k]));
+          hi[k] = static_cast<std::int64_t>(std::floor((p[k] + reach - origin_[k]) / width_[k]));
+          if (!domain_.periodic[k]) {
+            mode[k] = open;
+            lo[k] = std::max<std::int64_t>(0, lo[k]);
+            hi[k] = std::min<std::int64_t>(dims_[k] - 1, hi[k]);
+          } else if (hi[k] - lo[k] + 1 >= dims_[k]) {
+            mode[k] = whole;
+            lo[k] = 0;
+            hi[k] = dims_[k] - 1;
+          } else {
+            mode[k] = wrapped;
+          }
         }
-      }
-      auto cell_index = [&](std::int64_t c, int k) { return wrap[k] ? ((c % dims_[k]) + dims_[k]) % dims_[k] : c; };
-      std::int64_t count = 0;
-      std::uint32_t* dst = pass == 1 ? out.index.data() + out.offset[i] : nullptr;
-      for (std::int64_t oz = lo[2]; oz <= hi[2]; ++oz)
-        for (std::int64_t oy = lo[1]; oy <= hi[1]; ++oy)
-          for (std::int64_t ox = lo[0]; ox <= hi[0]; ++ox) {
-            const std::int64_t cell = cell_index(ox, 0) + dims_[0] * (cell_index(oy, 1) + dims_[1] * cell_index(oz, 2));
-            for (std::int64_t s = cell_start_[cell]; s < cell_start_[cell + 1]; ++s) {
-              const std::uint32_t j = sorted_[s];
-              if (j == i) continue;
-              double dx = x.x[j] - xi, dy = x.y[j] - yi, dz = x.z[j] - zi;
-              domain_.nearest_image(dx, dy, dz);
-              const double r2 = dx * dx + dy * dy + dz * dz;
-              if (r2 < reach * reach) {
-                if (dst) dst[count] = j;
-                ++count;
+        // Cell index along axis k of unwrapped index c, and the shift that brings its
+        // particles next to particle i.
+        auto cell_of_axis = [&](std::int64_t c, int k, double& shift) {
+          shift = 0;
+          if (mode[k] != wrapped) return c;
+          const std::int64_t w = ((c % dims_[k]) + dims_[k]) % dims_[k];
+          shift = static_cast<double>((c - w) / dims_[k]) * domain_.length(k);
+          return w;
+        };
+        const bool any_whole = Periodic && (mode[0] == whole || mode[1] == whole || mode[2] == whole);
+        for (std::int64_t oz = lo[2]; oz <= hi[2]; ++oz) {
+          double shz;
+          const std::int64_t cz = cell_of_axis(oz, 2, shz);
+          for (std::int64_t oy = lo[1]; oy <= hi[1]; ++oy) {
+            double shy;
+            const std::int64_t row = dims_[0] * (cell_of_axis(oy, 1, shy) + dims_[1] * cz);
+            const double ry = yi - shy, rz = zi - shz;
+            for (std::int64_t ox = lo[0]; ox <= hi[0]; ++ox) {
+              double shx;
+              const std::int64_t cell = cell_of_axis(ox, 0, shx) + row;
+              const double rx = xi - shx;
+              const std::int64_t e = cell_start_[cell + 1];
+              if (any_whole) {
+                for (std::int64_t s = cell_start_[cell]; s < e; ++s) {
+                  double dx = sx_[s] - rx, dy = sy_[s] - ry, dz = sz_[s] - rz;
+                  if (mode[0] == whole) dx = domain_.nearest(dx, 0);
+                  if (mode[1] == whole) dy = domain_.nearest(dy, 1);
+                  if (mode[2] == whole) dz = domain_.nearest(dz, 2);
+                  if (dx * dx + dy * dy + dz * dz < reach2 && sorted_[s] != i) buf.push_back(sorted_[s]);
+                }
+              } else {
+                for (std::int64_t s = cell_start_[cell]; s < e; ++s) {
+                  const double dx = sx_[s] - rx, dy = sy_[s] - ry, dz = sz_[s] - rz;
+                  if (dx * dx + dy * dy + dz * dz < reach2 && sorted_[s] != i) buf.push_back(sorted_[s]);
+                }
               }
             }
           }
-      if (dst) std::sort(dst, dst + count);
-      else out.offset[i + 1] = count;
-    }
-    if (pass == 0) {
-      std::partial_sum(out.offset.begin(), out.offset.end(), out.offset.begin());
-      out.index.resize(static_cast<std::size_t>(out.offset.back()));
+        }
+        std::sort(buf.begin() + static_cast<std::ptrdiff_t>(first), buf.end());
+      }
+      out.offset[i + 1] = static_cast<std::int64_t>(buf.size() - first);
     }
   }
+  block[static_cast<std::size_t>(used)] = n_;
+  std::partial_sum(out.offset.begin(), out.offset.end(), out.offset.begin());
+  out.index.resize(static_cast<std::size_t>(out.offset.back()));
+#pragma omp parallel for schedule(static, 1)
+  for (int t = 0; t < used; ++t)
+    std::copy(local[static_cast<std::size_t>(t)].begin(), local[static_cast<std::size_t>(t)].end(),
+              out.index.begin() + out.offset[block[static_cast<std::size_t>(t)]]);
 }
 
 void NeighbourSearch::gather(ConstVec3Span x, std::span<const double> radius, NeighbourList& out) const {
@@ -178,16 +239,19 @@ void NeighbourSearch::gather(ConstVec3Span x, std::span<const double> radius, Ne
 // |x_i - x_j| < radius[i] (gathered) or < radius[j] (i is in j's gather list). Cells need not
 // be as wide as the largest radius, so a few large smoothing lengths do not slow everyone down.
 void NeighbourSearch::symmetric(ConstVec3Span x, std::span<const double> radius, NeighbourList& out) const {
-  NeighbourList g;
+  NeighbourList& g = gathered_;  // buffers kept between calls
   query(x, radius, g);
   const std::size_t n = g.size();
   // Transpose: row j lists every i that gathered j, ascending because i runs ascending.
-  std::vector<std::int64_t> t_offset(n + 1, 0);
+  std::vector<std::int64_t>& t_offset = t_offset_;
+  t_offset.assign(n + 1, 0);
   for (std::uint32_t j : g.index) ++t_offset[j + 1];
   std::partial_sum(t_offset.begin(), t_offset.end(), t_offset.begin());
-  std::vector<std::uint32_t> t_index(g.index.size());
+  std::vector<std::uint32_t>& t_index = t_index_;
+  t_index.resize(g.index.size());
   {
-    std::vector<std::int64_t> fill(t_offset.begin(), t_offset.end() - 1);
+    std::vector<std::int64_t>& fill = fill_;
+    fill.assign(t_offset.begin(), t_offset.end() - 1);
     for (std::size_t i = 0; i < n; ++i)
       for (std::int64_t s = g.offset[i]; s < g.offset[i + 1]; ++s) t_index[fill[g.index[s]]++] = static_cast<std::uint32_t>(i);
   }

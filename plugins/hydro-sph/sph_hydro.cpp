@@ -209,7 +209,7 @@ void SphHydro::solve_smoothing_lengths(sdk::ParticleStore& store) {
       pending += !done[i];
     }
     if (pending == 0) break;
-    search_.build(x, round == 0 ? typical_radius(radius_) : rmax, domain_);
+    search_.build(x, 0.5 * (round == 0 ? typical_radius(radius_) : rmax), domain_);
     search_.gather(x, radius_, list_);
     const bool periodic = domain_.any_periodic();
     kernel.dispatch([&](auto p) {
@@ -330,7 +330,7 @@ void SphHydro::compute(sdk::ParticleStore& store, const sdk::StepInfo& /*step*/)
     rmax = std::max(rmax, radius_[i]);
   }
   if (n == 0) return;
-  search_.build(x, typical_radius(radius_), domain_);
+  search_.build(x, 0.5 * typical_radius(radius_), domain_);
   search_.symmetric(x, radius_, list_);
   const SphArrays a = arrays(store);
   const SphCoefficients k{options_.alpha, options_.beta, options_.xsph};

@@ -43,6 +43,8 @@ class EJECTA_API NeighbourSearch {
 
  private:
   void query(ConstVec3Span x, std::span<const double> radius, NeighbourList& out) const;
+  template <bool Periodic>
+  void scan(std::span<const double> radius, NeighbourList& out) const;
   double origin_[3] = {0, 0, 0};
   double width_[3] = {0, 0, 0};  // cell widths (periodic axes: the box divided evenly)
   Domain domain_;
@@ -50,6 +52,13 @@ class EJECTA_API NeighbourSearch {
   std::int64_t dims_[3] = {1, 1, 1};
   std::vector<std::int64_t> cell_start_;  // size cells + 1
   std::vector<std::uint32_t> sorted_;     // particle indices by cell
+  std::vector<double> sx_, sy_, sz_;      // their positions, in the same (cell) order
+  std::vector<std::uint32_t> rank_;       // particle index -> place in sorted_
+  // Scratch kept between queries (so one object serves one query at a time).
+  mutable std::vector<std::vector<std::uint32_t>> local_;  // per-thread query buffers
+  mutable NeighbourList gathered_;                         // symmetric(): the gather list
+  mutable std::vector<std::int64_t> t_offset_, fill_;      // and its transpose
+  mutable std::vector<std::uint32_t> t_index_;
   std::size_t n_ = 0;
 };
 
