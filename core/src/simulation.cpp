@@ -73,6 +73,19 @@ Simulation::Simulation(Scenario scenario, PluginLoader& loader)
     used_.push_back(used(reg, "placer", b.placer.name));
   }
 
+  // Every field is declared now: components check that what they read exists, so a scene
+  // that cannot run is refused before anything is written.
+  try {
+    for (const auto& m : scenario_.materials)
+      if (m.eos_instance) m.eos_instance->check_fields(store_);
+    if (gravity_) gravity_->check_fields(store_);
+    if (hydro_) hydro_->check_fields(store_);
+    for (const auto& c : criteria_) c.criterion->check_fields(store_);
+    for (const auto& a : analyses_) a.pass->check_fields(store_);
+  } catch (const sdk::InputError& e) {
+    throw sdk::InputError(scenario_.source.string() + ": error: " + e.what() + "; nothing was run");
+  }
+
   scene_.end_time = scenario_.run.real("end_time");
   scene_.domain = scenario_.domain;
   for (const auto& b : scenario_.bodies) scene_.total_mass += b.mass();

@@ -66,11 +66,13 @@ void CourantCriterion::declare_fields(sdk::ParticleStore& /*store*/) {
   // Nothing: the hydro solver declares smoothing_length and signal_speed (see setup).
 }
 
-void CourantCriterion::setup(sdk::ParticleStore& store, const sdk::SceneInfo& /*scene*/) {
+void CourantCriterion::check_fields(const sdk::ParticleStore& store) const {
   if (!store.has(sdk::field::smoothing_length.name) || !store.has(sdk::field::signal_speed.name))
     throw sdk::InputError(std::string(kLabel) +
                           ": needs a hydro solver (physics.hydro): the signal speed comes from it");
 }
+
+void CourantCriterion::setup(sdk::ParticleStore& store, const sdk::SceneInfo& /*scene*/) { check_fields(store); }
 
 double CourantCriterion::vote(const sdk::ParticleStore& store,
                               const sdk::TimestepContext& /*ctx*/) {

@@ -26,6 +26,7 @@ class CourantCriterion final : public sdk::TimestepCriterion {
   // scene without one must be refused (setup), not given zero-filled fields.
   void declare_fields(sdk::ParticleStore& store) override;
   // Throws sdk::InputError when the store lacks smoothing_length or signal_speed (no hydro).
+  void check_fields(const sdk::ParticleStore& store) const override;
   void setup(sdk::ParticleStore& store, const sdk::SceneInfo& scene) override;
   // Particles with v_sig = 0 (no neighbour, or a body at rest before the first hydro pass) do
   // not vote; +infinity when none does (the scheduler's "no vote", never 0).

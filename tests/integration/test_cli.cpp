@@ -402,3 +402,28 @@ TEST(CliThreads, ManifestReportsTheFlag) {
 }
 
 }  // namespace
+
+// A component that reads a field no other component declares (the Courant criterion without a
+// hydro solver) is refused by `check` and by `run` before anything is written.
+TEST(CliFieldChecks, CourantWithoutHydroIsRefusedBeforeAnyOutput) {
+  const fs::path dir = scratch_dir();
+  const fs::path scenario = dir / "courant.yaml";
+  {
+    std::ofstream f(scenario);
+    f << "schema_version: 1\n"
+         "bodies:\n  sphere: {radius: 1000 km, density: 1000, placer: grid, nodes_across: 6}\n"
+         "physics:\n  gravity: {solver: direct, softening_factor: 0.5}\n"
+         "timestep:\n  courant: {factor: 0.3}\n"
+         "run: {end_time: 0.1 t_ff}\n";
+  }
+  const std::string expected = scenario.string() +
+                               ": error: timestep.courant: needs a hydro solver (physics.hydro): the signal speed "
+                               "comes from it; nothing was run";
+  const auto check = ejecta::test::run_cli({"check", scenario.string()});
+  EXPECT_EQ(check.exit_code, 2);
+  EXPECT_NE(check.err.find(expected), std::string::npos) << check.err;
+  const auto run = ejecta::test::run_cli({"run", scenario.string(), "--out", (dir / "out").string()});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find(expected), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(dir / "out")) << "a refused scene must leave no output folder";
+}

@@ -75,16 +75,18 @@ int run_command(const ScenarioArgs& a, bool quiet, const std::string& command_li
   const int threads = static_cast<int>(scenario.run.integer("threads"));
   if (threads > 0) omp_set_num_threads(threads);
   const fs::path out = scenario.output.string("directory");
+  std::optional<fs::path> restart;
+  if (scenario.run.has("restart")) restart = scenario.run.string("restart");
+  const std::string resolved = scenario.resolved_yaml;
+  // Made before the output folder: a scene its components refuse leaves nothing behind.
+  core::Simulation sim(std::move(scenario), loader);
   fs::create_directories(out);
-  io::write_text_atomic(out / "resolved.yaml", scenario.resolved_yaml);
+  io::write_text_atomic(out / "resolved.yaml", resolved);
   core::log_to_file(out / "run.log");
   const int used_threads = threads > 0 ? threads : omp_get_max_threads();
   sdk::log::info("ejecta " EJECTA_VERSION_STRING ": " + a.scenario + " -> " + out.string() + " (" +
                  std::to_string(used_threads) + (used_threads == 1 ? " thread)" : " threads)"));
 
-  std::optional<fs::path> restart;
-  if (scenario.run.has("restart")) restart = scenario.run.string("restart");
-  core::Simulation sim(std::move(scenario), loader);
   io::RunContext ctx{command_line, a.scenario, used_threads, !quiet && !a.json};
   io::Sinks sinks = io::attach_sinks(sim, ctx);
   core::Scheduler scheduler(sim);
@@ -113,16 +115,22 @@ int check_command(const ScenarioArgs& a) {
   core::PluginLoader loader(registry);
   try {
     core::Scenario s = core::load_scenario(a.scenario, a.options(), loader);
+    const std::string resolved = s.resolved_yaml;
+    core::Simulation sim(std::move(s), loader);  // components check the fields they read
     if (a.json)
-      std::cout << json{{"valid", true}, {"resolved", s.resolved_yaml}}.dump(2) << "\n";
+      std::cout << json{{"valid", true}, {"resolved", resolved}}.dump(2) << "\n";
     else
-      std::cout << a.scenario << ": valid\n" << s.resolved_yaml;
+      std::cout << a.scenario << ": valid\n" << resolved;
   } catch (const core::ScenarioError& e) {
     if (!a.json) throw;
     json errs = json::array();
     for (const auto& p : e.problems())
       errs.push_back({{"file", p.where.file}, {"line", p.where.line}, {"column", p.where.column}, {"message", p.message}});
     std::cout << json{{"valid", false}, {"errors", errs}}.dump(2) << "\n";
+    return kBadInput;
+  } catch (const sdk::InputError& e) {
+    if (!a.json) throw;
+    std::cout << json{{"valid", false}, {"errors", json::array({{{"message", e.what()}}})}}.dump(2) << "\n";
     return kBadInput;
   }
   return kOk;

@@ -31,6 +31,10 @@ class EJECTA_API Component {
   virtual ~Component();
   // Declare the particle fields this component reads or writes (before allocation).
   virtual void declare_fields(ParticleStore& /*store*/) {}
+  // Called once every component of the scene has declared its fields, before anything is
+  // written: throw InputError when a field this component reads is missing (a criterion that
+  // needs a solver the scene does not have). The store is not allocated yet.
+  virtual void check_fields(const ParticleStore& /*store*/) const {}
   // Called once the store is allocated and holds the initial conditions, and again whenever
   // its layout changes: resolve spans here.
   virtual void setup(ParticleStore& /*store*/, const SceneInfo& /*scene*/) {}
