@@ -9,7 +9,7 @@
 # the cubic spline's usual eta = 1.2 an x neighbour pair then barely overlaps, biasing the
 # density of the star region high by 10 % (density L1 0.029; 0.0083 at eta = 1.5). Resolution
 # studies scale bodies.*.nodes_across and the tube's cross-section (16 left spacings) together:
-# tests/integration/test_verification.cpp does so at 25 and 50 per unit length.
+# tests/integration/test_verification.cpp does so at 16 and 32 per unit length.
 schema_version: 1
 domain:
   periodic: xyz

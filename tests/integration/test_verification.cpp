@@ -53,15 +53,15 @@ std::vector<std::string> sod_at(int n) {
 }
 
 TEST(Verification, SodDensityErrorFallsWithResolution) {
-  // Short form: 20 and 40 particles per unit length (the full problem uses 100). The L1 error
+  // Short form: 16 and 32 particles per unit length (the full problem uses 100). The L1 error
   // must fall, at an observed order above 0.5 (SPH with artificial viscosity converges at
   // about first order on shocks).
-  const auto coarse = run_and_verify("sod.yaml", "sod", sod_at(20), -1);
+  const auto coarse = run_and_verify("sod.yaml", "sod", sod_at(16), -1);
   const double l1_coarse = metric(coarse, "density_l1");
-  const auto fine = run_and_verify("sod.yaml", "sod", sod_at(40), -1);
+  const auto fine = run_and_verify("sod.yaml", "sod", sod_at(32), -1);
   const double l1_fine = metric(fine, "density_l1");
   const double order = std::log2(l1_coarse / l1_fine);
-  std::printf("Sod density L1: %.4g (20/length), %.4g (40/length), observed order %.2f\n", l1_coarse, l1_fine, order);
+  std::printf("Sod density L1: %.4g (16/length), %.4g (32/length), observed order %.2f\n", l1_coarse, l1_fine, order);
   EXPECT_GT(order, 0.5);
   EXPECT_LT(l1_fine, 0.03);
 }
