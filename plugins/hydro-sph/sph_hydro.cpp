@@ -324,11 +324,7 @@ void SphHydro::compute(sdk::ParticleStore& store, const sdk::StepInfo& /*step*/)
   const std::size_t n = h.size();
   const sdk::KernelTable& kernel = bindings_.kernel;
   radius_.resize(n);
-  double rmax = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    radius_[i] = kernel.support() * h[i];
-    rmax = std::max(rmax, radius_[i]);
-  }
+  for (std::size_t i = 0; i < n; ++i) radius_[i] = kernel.support() * h[i];
   if (n == 0) return;
   search_.build(x, 0.5 * typical_radius(radius_), domain_);
   search_.symmetric(x, radius_, list_);
