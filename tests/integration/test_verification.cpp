@@ -87,6 +87,21 @@ TEST(Verification, PureHydroConservesMomentumToRoundOff) {
   EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
 }
 
+TEST(Verification, TwoMaterialsImpactConservesMomentum) {
+  // The planar shock with an ice slab hitting basalt: each particle's pressure comes from its
+  // own material's EOS (one batch call per material); the total momentum of the unequal slabs
+  // (ice is lighter) must be conserved to round-off.
+  const fs::path out = scratch_dir() / "ice_on_basalt";
+  const CommandResult run = run_cli({"run", source_path("scenarios/verification/tillotson_shock.yaml").string(), "--out",
+                                     out.string(), "--set", "materials.ice.eos=tillotson", "--set",
+                                     "materials.ice.preset=ice", "--set", "bodies.left.material=ice", "--set",
+                                     "run.end_time=3e-5 s"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const CommandResult check = run_cli({"verify", "momentum", out.string()});
+  EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+  EXPECT_NE(read_text(out / "resolved.yaml").find("preset: ice"), std::string::npos);
+}
+
 TEST(VerificationLong, SodAt100PerLength) {
   const auto j = run_and_verify("sod.yaml", "sod", {});
   EXPECT_LT(metric(j, "density_l1"), 1.5e-2);
