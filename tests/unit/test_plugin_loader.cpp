@@ -70,7 +70,8 @@ TEST(PluginLoader, RefusesAnAbiMismatchNamingBothVersions) {
   core::PluginLoader loader(reg);
   const std::string msg = load_error(loader, test_plugin("test-abi-mismatch"));
   EXPECT_NE(msg.find("libejecta-test-abi-mismatch.so' was built for plugin ABI 99.0, but this ejecta (" EJECTA_VERSION_STRING
-                     ") provides plugin ABI 1.0: rebuild the plugin against this ejecta's SDK"),
+                     ") provides plugin ABI " EJECTA_STR_(EJECTA_ABI_MAJOR) "." EJECTA_STR_(EJECTA_ABI_MINOR)
+                     ": rebuild the plugin against this ejecta's SDK"),
             std::string::npos)
       << msg;
   EXPECT_EQ(msg.find("register_all"), std::string::npos) << "no plugin code may run before the check";

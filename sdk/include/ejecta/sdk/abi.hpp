@@ -6,8 +6,9 @@
 #include "ejecta/sdk/sdk_build.hpp"
 
 // Raise the major version for any incompatible change of the SDK headers' classes; the minor
-// version for additions that old plugins do not see.
-#define EJECTA_ABI_MAJOR 1
+// version for additions that old plugins do not see. 2.0: Component::check_fields joined the
+// base class's virtual functions (every component's vtable changed) and the Hydro kind.
+#define EJECTA_ABI_MAJOR 2
 #define EJECTA_ABI_MINOR 0
 
 #define EJECTA_STR2_(x) #x
