@@ -3,9 +3,11 @@
 # R = xi0 (E t^2 / rho)^(1/5) with xi0 = 1.15167 (Sedov 1959; Kamm & Timmes 2007), 0.347 at
 # t = 0.05; total energy is conserved.
 #   ejecta run scenarios/verification/sedov.yaml && ejecta verify sedov output/sedov
-# A periodic unit box of 32^3 nodes; the shock stays well inside it. Measured (2-core EPYC):
-# shock radius 4.8 % low at 32^3, 3.7 % at 48^3, 3.2 % at 64^3 (12 min), energy drift 2e-4 at
-# Courant 0.2: the density peak of the smoothed shock trails the front by most of an h.
+# A periodic unit box of 32^3 nodes; the shock stays well inside it. Density by the continuity
+# equation (the default): measured on the 2-core EPYC, shock radius 0.35051 (+0.88 %) and
+# energy drift 3.5e-4 at 32^3 (11 s on 2 threads), +0.29 % at 24^3. With summation density the
+# kernel sum smooths the thin post-shock shell and its peak trails the front: -4.8 % at 32^3,
+# -3.7 % at 48^3, -3.2 % at 64^3.
 schema_version: 1
 domain:
   periodic: xyz
@@ -25,7 +27,7 @@ bodies:
     placer: grid
     nodes_across: 32
 physics:
-  hydro: {solver: sph, density: summation}
+  hydro: {solver: sph}
 timestep:
   courant: {factor: 0.2}
 run:

@@ -66,6 +66,14 @@ TEST(Verification, SodDensityErrorFallsWithResolution) {
   EXPECT_LT(l1_fine, 0.03);
 }
 
+TEST(Verification, SedovShortFormAt24Cubed) {
+  // The full thresholds at 24^3 (13824 nodes): shock radius within 3 % of the similarity
+  // solution, total energy to 5e-4.
+  const auto j = run_and_verify("sedov.yaml", "sedov", {"bodies.gas.nodes_across=24"});
+  EXPECT_LT(metric(j, "shock_radius_rel_error"), 0.03);
+  EXPECT_LT(metric(j, "energy_drift"), 5e-4);
+}
+
 TEST(Verification, TillotsonSlabStaysStatic) {
   const auto j = run_and_verify("tillotson_static.yaml", "static", {});
   EXPECT_EQ(metric(j, "max_speed_over_sound_speed"), 0.0);
@@ -78,13 +86,20 @@ TEST(Verification, TillotsonShockMatchesRankineHugoniot) {
 }
 
 TEST(Verification, PureHydroConservesMomentumToRoundOff) {
-  // The planar shock again, checked for linear momentum (zero in total, so the drift is
-  // normalised by sum m |v|): the pair forces are antisymmetric bit for bit.
-  const fs::path out = scratch_dir() / "shock";
-  const CommandResult run = run_cli({"run", source_path("scenarios/verification/tillotson_shock.yaml").string(), "--out", out.string()});
+  // The two basalt slabs collide off axis in open space (no periodic faces, so angular momentum
+  // is conserved too): linear and angular momentum drift, normalised by sum m |v| and
+  // sum m |x| |v|, must stay at round-off (< 1e-12); the pair forces are antisymmetric bit for bit.
+  const fs::path out = scratch_dir() / "off_axis";
+  const CommandResult run = run_cli({"run", source_path("scenarios/verification/tillotson_shock.yaml").string(), "--out",
+                                     out.string(), "--set", "domain.periodic=none", "--set",
+                                     "bodies.left.position=[-0.25 m, 0.02 m, 0.01 m]", "--set", "run.end_time=3e-5 s"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  const CommandResult check = run_cli({"verify", "momentum", out.string()});
+  const CommandResult check = run_cli({"verify", "momentum", out.string(), "--json"});
   EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+  const auto j = nlohmann::json::parse(check.out.substr(check.out.find('{')));
+  EXPECT_LT(metric(j, "linear_momentum_drift"), 1e-12);
+  EXPECT_LT(metric(j, "angular_momentum_drift"), 1e-12);
+  EXPECT_GT(metric(j, "angular_momentum_scale"), 0.0);
 }
 
 TEST(Verification, TwoMaterialsImpactConservesMomentum) {
