@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "ejecta/sdk/format.hpp"
 #include "ejecta/sdk/constants.hpp"
 #include "ejecta/sdk/fields.hpp"
 #include "ejecta/sdk/units.hpp"
@@ -16,12 +17,6 @@ constexpr const char* kLabel = "gravity.direct";
 // [G] = m^3 kg^-1 s^-2
 constexpr sdk::Dimension kGravitationalConstant =
     sdk::dim::length.pow(3) / (sdk::dim::mass * sdk::dim::time.pow(2));
-
-std::string format_real(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 SofteningKernel parse_kernel(const std::string& word) {
   if (word == "plummer") return SofteningKernel::plummer;
@@ -142,13 +137,13 @@ DirectGravity::DirectGravity(const DirectGravityOptions& options) : options_(opt
   // front ends) gets the same refusal.
   if (!(std::isfinite(options_.G) && options_.G > 0.0))
     throw sdk::InputError(std::string(kLabel) + ": G must be a finite number > 0, got " +
-                          format_real(options_.G));
+                          sdk::format_number(options_.G));
   if (options_.softening && !(std::isfinite(*options_.softening) && *options_.softening >= 0.0))
     throw sdk::InputError(std::string(kLabel) + ": softening must be a finite length >= 0, got " +
-                          format_real(*options_.softening) + " m");
+                          sdk::format_number(*options_.softening) + " m");
   if (!(std::isfinite(options_.softening_factor) && options_.softening_factor > 0.0))
     throw sdk::InputError(std::string(kLabel) + ": softening_factor must be > 0, got " +
-                          format_real(options_.softening_factor));
+                          sdk::format_number(options_.softening_factor));
 }
 
 void DirectGravity::declare_fields(sdk::ParticleStore& store) {
@@ -168,7 +163,7 @@ void DirectGravity::setup(sdk::ParticleStore& store, const sdk::SceneInfo& scene
           std::string(kLabel) +
           ": no softening length: `softening` is not set and the scene has no node spacing "
           "to derive it from (spacing = " +
-          format_real(scene.spacing) +
+          sdk::format_number(scene.spacing) +
           " m); set physics.gravity.softening to a length, e.g. softening: 10 km");
     eps_ = options_.softening_factor * scene.spacing;
   }
@@ -198,8 +193,8 @@ double DirectGravity::softening_length() const {
 std::string DirectGravity::approximations() const {
   // The manifest prefixes the component's name ("gravity.direct: ...").
   std::string text = std::string(kernel_name(options_.kernel)) + " softening, eps = " +
-                     format_real(softening_length()) + " m";
-  if (!options_.softening) text += " (" + format_real(options_.softening_factor) + " x node spacing)";
+                     sdk::format_number(softening_length()) + " m";
+  if (!options_.softening) text += " (" + sdk::format_number(options_.softening_factor) + " x node spacing)";
   return text;
 }
 

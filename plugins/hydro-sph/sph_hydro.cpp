@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <string>
 
+#include "ejecta/sdk/format.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/fields.hpp"
 #include "ejecta/sdk/log.hpp"
@@ -19,12 +19,6 @@ namespace field = sdk::field;
 
 const sdk::FieldSpec xsph_field{"xsph_velocity", sdk::FieldType::vec3, sdk::dim::speed, "",
                                 "XSPH correction added to the velocity in the drift"};
-
-std::string fmt(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 SphOptions options_from(const sdk::Parameters& p) {
   SphOptions o;
@@ -90,14 +84,14 @@ SphHydro::SphHydro(const sdk::Parameters& parameters) : SphHydro(options_from(pa
 
 SphHydro::SphHydro(const SphOptions& options) : options_(options) {
   auto bad = [](const std::string& what) { throw sdk::InputError(std::string(kLabel) + ": " + what); };
-  if (options_.eta < 0 || options_.eta > 3) bad("eta must satisfy 0 < eta <= 3, got " + fmt(options_.eta));
-  if (options_.h_max < 0) bad("h_max must be > 0, got " + fmt(options_.h_max) + " m");
-  if (!(options_.h_max_factor > 0)) bad("h_max_factor must be > 0, got " + fmt(options_.h_max_factor));
-  if (options_.h_min < 0) bad("h_min must be >= 0, got " + fmt(options_.h_min) + " m");
+  if (options_.eta < 0 || options_.eta > 3) bad("eta must satisfy 0 < eta <= 3, got " + sdk::format_number(options_.eta));
+  if (options_.h_max < 0) bad("h_max must be > 0, got " + sdk::format_number(options_.h_max) + " m");
+  if (!(options_.h_max_factor > 0)) bad("h_max_factor must be > 0, got " + sdk::format_number(options_.h_max_factor));
+  if (options_.h_min < 0) bad("h_min must be >= 0, got " + sdk::format_number(options_.h_min) + " m");
   if (options_.h_max > 0 && options_.h_min > options_.h_max)
-    bad("h_min (" + fmt(options_.h_min) + " m) is above h_max (" + fmt(options_.h_max) + " m)");
+    bad("h_min (" + sdk::format_number(options_.h_min) + " m) is above h_max (" + sdk::format_number(options_.h_max) + " m)");
   if (options_.alpha < 0 || options_.beta < 0) bad("alpha and beta must be >= 0");
-  if (options_.xsph < 0 || options_.xsph > 1) bad("xsph must satisfy 0 <= xsph <= 1, got " + fmt(options_.xsph));
+  if (options_.xsph < 0 || options_.xsph > 1) bad("xsph must satisfy 0 <= xsph <= 1, got " + sdk::format_number(options_.xsph));
 }
 
 void SphHydro::bind(sdk::HydroBindings bindings) {
@@ -140,13 +134,13 @@ void SphHydro::setup(sdk::ParticleStore& store, const sdk::SceneInfo& scene) {
     if (domain_.periodic[k]) {
       const double cap = 0.499 * domain_.length(k) / bindings_.kernel.support();
       if (cap < h_max_) {
-        sdk::log::info(std::string(kLabel) + ": h_max lowered from " + fmt(h_max_) + " m to " + fmt(cap) +
+        sdk::log::info(std::string(kLabel) + ": h_max lowered from " + sdk::format_number(h_max_) + " m to " + sdk::format_number(cap) +
                        " m so that kernels stay within half the periodic box");
         h_max_ = cap;
       }
     }
   if (options_.h_min > h_max_)
-    throw sdk::InputError(std::string(kLabel) + ": h_min (" + fmt(options_.h_min) + " m) is above h_max (" + fmt(h_max_) + " m)");
+    throw sdk::InputError(std::string(kLabel) + ": h_min (" + sdk::format_number(options_.h_min) + " m) is above h_max (" + sdk::format_number(h_max_) + " m)");
   // First smoothing lengths from the initial densities; summation refines them in compute().
   auto h = store.real(field::smoothing_length.name);
   const auto m = store.real(field::mass.name);
@@ -347,7 +341,7 @@ void SphHydro::compute(sdk::ParticleStore& store, const sdk::StepInfo& /*step*/)
 std::string SphHydro::drift_velocity() const { return options_.xsph > 0 ? xsph_field.name : std::string{}; }
 
 std::string SphHydro::approximations() const {
-  return options_.xsph > 0 ? "XSPH drift with eps = " + fmt(options_.xsph) + " (positions move with a smoothed velocity)" : "";
+  return options_.xsph > 0 ? "XSPH drift with eps = " + sdk::format_number(options_.xsph) + " (positions move with a smoothed velocity)" : "";
 }
 
 }  // namespace ejecta::plugins::sph

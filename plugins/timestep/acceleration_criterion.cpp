@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "ejecta/sdk/format.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/fields.hpp"
 #include "ejecta/sdk/units.hpp"
@@ -14,12 +15,6 @@ namespace ejecta::plugins::timestep {
 namespace {
 
 constexpr const char* kLabel = "timestep.acceleration";
-
-std::string format_real(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 AccelerationCriterionOptions options_from(const sdk::Parameters& p) {
   AccelerationCriterionOptions o;
@@ -57,10 +52,10 @@ AccelerationCriterion::AccelerationCriterion(const AccelerationCriterionOptions&
     : options_(options) {
   if (!(std::isfinite(options_.fraction) && options_.fraction > 0.0 && options_.fraction <= 10.0))
     throw sdk::InputError(std::string(kLabel) + ": fraction must satisfy 0 < fraction <= 10, got " +
-                          format_real(options_.fraction));
+                          sdk::format_number(options_.fraction));
   if (options_.length && !(std::isfinite(*options_.length) && *options_.length > 0.0))
     throw sdk::InputError(std::string(kLabel) + ": length must be a finite length > 0, got " +
-                          format_real(*options_.length) + " m");
+                          sdk::format_number(*options_.length) + " m");
 }
 
 void AccelerationCriterion::declare_fields(sdk::ParticleStore& store) {
@@ -75,7 +70,7 @@ double AccelerationCriterion::vote(const sdk::ParticleStore& store,
     throw sdk::RuntimeError(std::string(kLabel) +
                             ": no length scale L for sqrt(L / a_max): `length` is not set and the "
                             "active physics gives none (length_scale = " +
-                            format_real(L) + " m); set timestep.acceleration.length");
+                            sdk::format_number(L) + " m); set timestep.acceleration.length");
 
   // One lookup per vote (per step), none per particle.
   const sdk::ConstVec3Span a = store.vec3(sdk::field::acceleration.name);
@@ -102,16 +97,16 @@ double AccelerationCriterion::vote(const sdk::ParticleStore& store,
       if (!(std::isfinite(ax[i]) && std::isfinite(ay[i]) && std::isfinite(az[i]))) {
         const double bad = std::sqrt(ax[i] * ax[i] + ay[i] * ay[i] + az[i] * az[i]);
         throw sdk::RuntimeError(std::string(kLabel) + ": a_max is not finite (" +
-                                format_real(bad) + " m s^-2): particle " + std::to_string(i) +
-                                particle_id(store, i) + " has acceleration (" + format_real(ax[i]) + ", " +
-                                format_real(ay[i]) + ", " + format_real(az[i]) +
+                                sdk::format_number(bad) + " m s^-2): particle " + std::to_string(i) +
+                                particle_id(store, i) + " has acceleration (" + sdk::format_number(ax[i]) + ", " +
+                                sdk::format_number(ay[i]) + ", " + sdk::format_number(az[i]) +
                                 ") m s^-2; no time step can be derived from it");
       }
       const double mag = std::hypot(ax[i], ay[i], az[i]);
       a_max = mag > a_max ? mag : a_max;
     }
     if (!std::isfinite(a_max))
-      throw sdk::RuntimeError(std::string(kLabel) + ": a_max = " + format_real(a_max) +
+      throw sdk::RuntimeError(std::string(kLabel) + ": a_max = " + sdk::format_number(a_max) +
                               " m s^-2 is not finite; cannot give a time step");
   }
   last_a_max_ = a_max;
@@ -124,8 +119,8 @@ double AccelerationCriterion::vote(const sdk::ParticleStore& store,
   // A2: dt = f sqrt(L / a_max).
   const double dt = options_.fraction * std::sqrt(L / a_max);
   if (!(dt > 0.0))
-    throw sdk::RuntimeError(std::string(kLabel) + ": time step underflows to " + format_real(dt) +
-                            " s (a_max = " + format_real(a_max) + " m s^-2, L = " + format_real(L) +
+    throw sdk::RuntimeError(std::string(kLabel) + ": time step underflows to " + sdk::format_number(dt) +
+                            " s (a_max = " + sdk::format_number(a_max) + " m s^-2, L = " + sdk::format_number(L) +
                             " m)");
   return dt;
 }

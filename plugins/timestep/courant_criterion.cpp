@@ -7,6 +7,7 @@
 #include <span>
 #include <string>
 
+#include "ejecta/sdk/format.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/fields.hpp"
 #include "ejecta/sdk/units.hpp"
@@ -15,12 +16,6 @@ namespace ejecta::plugins::timestep {
 namespace {
 
 constexpr const char* kLabel = "timestep.courant";
-
-std::string format_real(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 CourantCriterionOptions options_from(const sdk::Parameters& p) {
   CourantCriterionOptions o;
@@ -59,7 +54,7 @@ CourantCriterion::CourantCriterion(const sdk::Parameters& parameters)
 CourantCriterion::CourantCriterion(const CourantCriterionOptions& options) : options_(options) {
   if (!(std::isfinite(options_.factor) && options_.factor > 0.0 && options_.factor <= 1.0))
     throw sdk::InputError(std::string(kLabel) + ": factor must satisfy 0 < factor <= 1, got " +
-                          format_real(options_.factor));
+                          sdk::format_number(options_.factor));
 }
 
 void CourantCriterion::declare_fields(sdk::ParticleStore& /*store*/) {
@@ -102,9 +97,9 @@ double CourantCriterion::vote(const sdk::ParticleStore& store,
       const double vi = v_sig[i];
       std::string what;
       if (bad_signal_speed(vi))
-        what = "signal speed " + format_real(vi) + " m s^-1 (smoothing length " + format_real(h[i]) + " m)";
+        what = "signal speed " + sdk::format_number(vi) + " m s^-1 (smoothing length " + sdk::format_number(h[i]) + " m)";
       else if (vi > 0.0 && bad_smoothing_length(h[i]))
-        what = "smoothing length " + format_real(h[i]) + " m (signal speed " + format_real(vi) + " m s^-1)";
+        what = "smoothing length " + sdk::format_number(h[i]) + " m (signal speed " + sdk::format_number(vi) + " m s^-1)";
       else
         continue;
       throw sdk::RuntimeError(std::string(kLabel) + ": particle " + std::to_string(i) +
@@ -119,8 +114,8 @@ double CourantCriterion::vote(const sdk::ParticleStore& store,
 
   const double dt = options_.factor * t_min;
   if (!(dt > 0.0))
-    throw sdk::RuntimeError(std::string(kLabel) + ": time step underflows to " + format_real(dt) +
-                            " s (min h / v_sig = " + format_real(t_min) + " s)");
+    throw sdk::RuntimeError(std::string(kLabel) + ": time step underflows to " + sdk::format_number(dt) +
+                            " s (min h / v_sig = " + sdk::format_number(t_min) + " s)");
   return dt;
 }
 

@@ -4,6 +4,7 @@
 #include "ejecta/sdk/constants.hpp"
 #include "ejecta/sdk/domain.hpp"
 #include "ejecta/sdk/eos.hpp"
+#include "ejecta/sdk/format.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/gravity.hpp"
 #include "ejecta/sdk/hydro.hpp"
