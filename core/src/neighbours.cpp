@@ -9,6 +9,7 @@
 #include <omp.h>
 
 #include "ejecta/sdk/error.hpp"
+#include "morton.hpp"
 
 namespace ejecta::sdk {
 
@@ -35,16 +36,7 @@ Box bounding_box(ConstVec3Span x) {
   return b;
 }
 
-// Spreads the low 21 bits of v so that two zero bits separate each.
-std::uint64_t spread3(std::uint64_t v) {
-  v &= 0x1fffff;
-  v = (v | v << 32) & 0x1f00000000ffffULL;
-  v = (v | v << 16) & 0x1f0000ff0000ffULL;
-  v = (v | v << 8) & 0x100f00f00f00f00fULL;
-  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-  v = (v | v << 2) & 0x1249249249249249ULL;
-  return v;
-}
+using core::morton::spread3;
 
 }  // namespace
 

@@ -75,7 +75,9 @@ std::string ParamSpec::type_text() const {
       return dimension.dimensionless() ? "real" : "real [" + dimension.si_unit() + "]";
     case ParamType::integer: return "integer";
     case ParamType::boolean: return "boolean";
-    case ParamType::string: return component_kind.empty() ? "string" : "name of a " + component_kind + " component";
+    case ParamType::string:
+      if (component_kind.empty()) return "string";
+      return "name of a " + component_kind + " component" + (choices.empty() ? "" : ", or one of: " + core::join(choices));
     case ParamType::choice: return "one of: " + core::join(choices);
     case ParamType::vec3:
       return dimension.dimensionless() ? "vec3" : "vec3 [" + dimension.si_unit() + "]";

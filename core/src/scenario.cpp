@@ -13,6 +13,7 @@
 #include "ejecta/core/problems.hpp"
 #include "ejecta/core/suggest.hpp"
 #include "ejecta/sdk/constants.hpp"
+#include "ejecta/sdk/gravity.hpp"
 #include "ejecta/sdk/sdk_build.hpp"
 
 namespace ejecta::core {
@@ -227,9 +228,11 @@ struct SchemaPart {
 
 // Validates the keys of one map against one or more schemas. `reserved` keys are the caller's
 // (a selector such as `solver`). Appends resolved values to `out` in declaration order.
+// `also`: words the key accepts beside the component names (ParamSpec::or_words), offered in
+// the did-you-mean and the list of known names.
 const RegistryEntry* find_component(Ctx& c, PluginLoader& loader, const YAML::Node& at,
                                     const std::string& path, const std::string& kind,
-                                    const std::string& name);
+                                    const std::string& name, const std::vector<std::string>& also = {});
 
 std::vector<sdk::Parameters> resolve_map(Ctx& c, const YAML::Node& map, const std::string& path,
                                          const std::vector<SchemaPart>& parts,
@@ -263,7 +266,8 @@ std::vector<sdk::Parameters> resolve_map(Ctx& c, const YAML::Node& map, const st
         if (auto conv = convert(c, v, p, s)) value = *conv;
         else value = s.default_value;  // the problem is recorded; the default lets the other checks go on
         if (!s.component_kind.empty() && c.loader && std::holds_alternative<std::string>(value) &&
-            !find_component(c, *c.loader, v, p, s.component_kind, std::get<std::string>(value)))
+            std::find(s.choices.begin(), s.choices.end(), std::get<std::string>(value)) == s.choices.end() &&
+            !find_component(c, *c.loader, v, p, s.component_kind, std::get<std::string>(value), s.choices))
           value = s.default_value;
       } else if (s.is_required) {
         c.error(map, path, "missing required key '" + s.name + "' in " + (path.empty() ? "the scenario" : path) +
@@ -281,7 +285,7 @@ std::vector<sdk::Parameters> resolve_map(Ctx& c, const YAML::Node& map, const st
 // A component chosen by name: checks it exists (loading its library) and names the known ones.
 const RegistryEntry* find_component(Ctx& c, PluginLoader& loader, const YAML::Node& at,
                                     const std::string& path, const std::string& kind,
-                                    const std::string& name) {
+                                    const std::string& name, const std::vector<std::string>& also) {
   try {
     if (loader.ensure(kind, name)) return loader.registry().find(kind, name);
   } catch (const sdk::InputError& e) {
@@ -289,7 +293,11 @@ const RegistryEntry* find_component(Ctx& c, PluginLoader& loader, const YAML::No
     return nullptr;
   }
   const std::string msg =
-      path + ": " + unknown_name(kind, name, loader.known_names(kind), "no " + kind + " components found on the plugin path");
+      path + ": " + unknown_name(kind, name, [&] {
+        std::vector<std::string> known = also;
+        for (auto& n : loader.known_names(kind)) known.push_back(n);
+        return known;
+      }(), "no " + kind + " components found on the plugin path");
   c.error(at, path, msg);
   return nullptr;
 }
@@ -542,6 +550,29 @@ Scenario load_scenario_text(const std::string& text, const std::string& display_
               c.error(b["size"], path + ".size", path + ".size: every edge must be > 0, got " + format_real(body.size[k]) +
                                                      " m for edge " + "xyz"[k]);
       }
+      // The radial density profile (spheres only; radial_profile.hpp).
+      if (p[0].has("profile")) body.profile = parse_profile_kind(p[0].string("profile"));
+      if (p[0].has("profile_exponent")) body.profile_exponent = p[0].real("profile_exponent");
+      if (p[0].has("scale_radius")) body.scale_radius = p[0].real("scale_radius");
+      if (b.IsMap()) {
+        auto given = [&](const char* key) { return b[key].IsDefined() && !b[key].IsNull(); };
+        const std::string profile{profile_name(body.profile)};
+        // A profile name already reported as unknown says nothing about which keys belong.
+        const bool profile_known = !given("profile") || (b["profile"].IsScalar() && b["profile"].Scalar() == profile);
+        if (body.shape == sdk::BodyShape::box && body.profile != ProfileKind::uniform)
+          c.error(b["profile"], path + ".profile", path + ".profile: a box body is uniform; `profile: " + profile +
+                                                       "` needs a sphere (`shape: sphere` with `radius`)");
+        if (profile_known && given("profile_exponent") && body.profile != ProfileKind::power_law)
+          c.error(b["profile_exponent"], path + ".profile_exponent",
+                  path + ".profile_exponent: only `profile: power-law` has an exponent (this body's profile is " + profile + ")");
+        if (profile_known && given("scale_radius") && body.profile != ProfileKind::plummer)
+          c.error(b["scale_radius"], path + ".scale_radius",
+                  path + ".scale_radius: only `profile: plummer` has a scale radius (this body's profile is " + profile + ")");
+        if (body.profile == ProfileKind::plummer && !given("scale_radius"))
+          c.error(b, path, "missing required key 'scale_radius' in " + path + " (the Plummer scale radius a of `profile: plummer`)");
+        if (body.profile == ProfileKind::power_law && !given("profile_exponent"))
+          b_out["profile_exponent"] = format_real(body.profile_exponent);  // resolved.yaml: every default explicit
+      }
       body.position = p[0].vec3("position");
       body.velocity = p[0].vec3("velocity");
       body.internal_energy = p[0].real("internal_energy");
@@ -611,6 +642,7 @@ Scenario load_scenario_text(const std::string& text, const std::string& display_
   // Physics: each entry selects a solver by `solver`, its parameters inline.
   {
     const YAML::Node phys = root["physics"];
+    const std::size_t physics_errors_before = c.problems.size();
     YAML::Node phys_out(YAML::NodeType::Map);
     const std::vector<std::string> kinds{"gravity", "hydro"};
     resolve_map(c, phys, "physics", {}, kinds, phys_out);
@@ -628,10 +660,11 @@ Scenario load_scenario_text(const std::string& text, const std::string& display_
       YAML::Node k_out(YAML::NodeType::Map);
       k_out["solver"] = solver.Scalar();
       std::vector<SchemaPart> parts;
-      if (kind == "hydro") parts.push_back({"physics.hydro", &section("physics.hydro").schema});
+      parts.push_back({path, &section(path).schema});
       parts.push_back({qualified(kind, e->info.name), &e->info.schema});
       auto p = resolve_map(c, n, path, parts, {"solver"}, k_out);
       if (kind == "hydro") s.hydro_kernel = p[0].string("kernel");
+      if (kind == "gravity") s.gravity_softening_kernel = p[0].string("softening_kernel");
       ComponentChoice choice{kind, e->info.name, p.back()};
       if (kind == "gravity" && s.domain.any_periodic())
         c.error(solver, path + ".solver", path + ".solver: self-gravity in a periodic domain is not supported (no Ewald sums); "
@@ -640,6 +673,22 @@ Scenario load_scenario_text(const std::string& text, const std::string& display_
       phys_out[kind] = k_out;
     }
     out["physics"] = phys_out;
+    // A solver may refuse a softening law (the octree needs compact support): ask it now, so
+    // the error points at the key. Only for a section without other errors.
+    if (s.gravity && c.problems.size() == physics_errors_before) {
+      const YAML::Node g = phys["gravity"];
+      const YAML::Node at = g["softening_kernel"].IsDefined() ? g["softening_kernel"] : g["solver"];
+      try {
+        auto solver = loader.registry().create<sdk::Gravity>(s.gravity->name, s.gravity->params);
+        sdk::GravityBindings bind;
+        const std::string law = s.softening_law();
+        if (law != "plummer" && loader.ensure("kernel", law))
+          bind.softening_kernel = loader.registry().create<sdk::Kernel>(law, sdk::Parameters{})->table();
+        solver->bind(bind);
+      } catch (const sdk::InputError& err) {
+        c.error(at, "physics.gravity.softening_kernel", std::string("physics.gravity: ") + err.what());
+      }
+    }
   }
 
   // Timestep: the core keys, and one entry per criterion keyed by its name.

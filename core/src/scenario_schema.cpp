@@ -36,7 +36,16 @@ const std::vector<CoreSection>& core_sections() {
       p.string("placer", "Node placer that fills the sphere (a placer component: `ejecta plugins`)").required();
       p.integer("nodes_across", "Nodes along a diameter (give this or `count`)").min(2);
       p.integer("count", "Approximate number of nodes (give this or `nodes_across`)").min(1);
-      p.real("density", dim::density, "Uniform density; default: the material's reference density").positive();
+      p.real("density", dim::density, "Mean density (the density everywhere unless `profile` is set), so the mass is density x volume; "
+             "default: the material's reference density").positive();
+      p.choice("profile", {"uniform", "power-law", "plummer"},
+               "Radial density profile of a sphere: uniform, power-law rho ~ r^-n (`profile_exponent`; n = 1: the Evrard collapse) "
+               "or plummer rho ~ (r^2 + a^2)^(-5/2) truncated at `radius` (`scale_radius`). Placed nodes are moved radially so "
+               "that equal-mass nodes follow it; hydro nodes start at its density")
+          .def(std::string{"uniform"});
+      p.real("profile_exponent", dim::none, "n of profile: power-law, rho ~ r^-n (0 <= n < 3); unset: 1 (Evrard)")
+          .min(0.0).max(3.0, true);
+      p.real("scale_radius", dim::length, "Scale radius a of profile: plummer (required there)").positive();
       p.vec3("position", dim::length, "Position of the body's centre").def(Eigen::Vector3d::Zero().eval());
       p.vec3("velocity", dim::speed, "Velocity of the body").def(Eigen::Vector3d::Zero().eval());
       p.real("internal_energy", dim::specific_energy, "Initial specific internal energy (hydro scenes)").def(0.0).min(0.0);
@@ -50,6 +59,18 @@ const std::vector<CoreSection>& core_sections() {
       ParameterSchema p;
       p.string("kernel", "SPH smoothing kernel (a kernel component: `ejecta plugins`)").def(std::string{"cubic-spline"}).names("kernel");
       s.push_back({"physics.hydro", "Beside `solver:` and these keys sit the hydro solver's own parameters.", p});
+    }
+    {
+      ParameterSchema p;
+      p.string("softening_kernel",
+               "Law that softens each particle's gravity: a kernel component (the particle's mass smeared "
+               "with the kernel at the softening length, exactly Newtonian beyond its support), `plummer` "
+               "(-G m / sqrt(r^2 + eps^2); direct sum only), or `auto`: the hydro kernel in a scene with "
+               "hydro (kernel-consistent softening), cubic-spline otherwise")
+          .def(std::string{"auto"})
+          .names("kernel")
+          .or_words({"auto", "plummer"});
+      s.push_back({"physics.gravity", "Beside `solver:` and these keys sit the gravity solver's own parameters.", p});
     }
     {
       ParameterSchema p;

@@ -6,6 +6,7 @@
 #include "ejecta/core/plugin_loader.hpp"
 #include "ejecta/sdk/constants.hpp"
 #include "ejecta/sdk/error.hpp"
+#include "ejecta/sdk/format.hpp"
 #include "ejecta/sdk/log.hpp"
 
 namespace ejecta::core {
@@ -39,6 +40,20 @@ Simulation::Simulation(Scenario scenario, PluginLoader& loader)
   }
   if (scenario_.gravity) {
     gravity_ = reg.create<sdk::Gravity>(scenario_.gravity->name, scenario_.gravity->params);
+    // Kernel-consistent softening by default: the hydro kernel, or the cubic spline in a scene
+    // without hydro.
+    const std::string law = scenario_.softening_law();
+    sdk::GravityBindings bind;
+    if (law != "plummer") {
+      loader_.ensure("kernel", law);
+      bind.softening_kernel = reg.create<sdk::Kernel>(law, sdk::Parameters{})->table();
+      if (law != scenario_.hydro_kernel || !scenario_.hydro) used_.push_back(used(reg, "kernel", law));
+    }
+    try {
+      gravity_->bind(bind);
+    } catch (const sdk::InputError& e) {
+      throw sdk::InputError(scenario_.source.string() + ": error: " + e.what() + "; nothing was run");
+    }
     gravity_->declare_fields(store_);
     used_.push_back(used(reg, "gravity", scenario_.gravity->name));
   }
@@ -115,7 +130,13 @@ void Simulation::build_initial_conditions() {
     placements.push_back(placers_[b]->place(req));
     if (placements.back().positions.empty())
       throw sdk::InputError("bodies." + body.name + ": placer '" + body.placer.name + "' placed no nodes");
+    // A profiled sphere: the placer filled it uniformly; move the equal-mass nodes radially so
+    // that they follow the profile (radial_profile.hpp), before the body's offset is added.
+    if (body.profile != ProfileKind::uniform) remap_radially(body.density_profile(), placements.back().positions);
     total += placements.back().positions.size();
+    // The scene spacing (softening, h_max, diagnostics) stays the placer's lattice spacing, also
+    // for a profiled body: the mean spacing of its nodes, the local spacing (m/rho)^(1/3) where
+    // rho(r) equals the mean density (docs/scenarios.md, "Density profiles").
     scene_.spacing = std::min(scene_.spacing, placements.back().spacing);
   }
   store_.resize(total);
@@ -132,6 +153,9 @@ void Simulation::build_initial_conditions() {
     const auto& pos = placements[b].positions;
     const double node_mass = body.mass() / static_cast<double>(pos.size());
     const sdk::Domain& dom = scenario_.domain;
+    const bool profiled = body.profile != ProfileKind::uniform;
+    const DensityProfile profile = profiled ? body.density_profile() : DensityProfile(ProfileKind::uniform, 1.0, 1.0);
+    double local_lo = std::numeric_limits<double>::infinity(), local_hi = 0.0;  // (m / rho)^(1/3)
     for (const auto& p : pos) {
       const Eigen::Vector3d at = p + body.position;
       x.set(i, {dom.wrap(at.x(), 0), dom.wrap(at.y(), 1), dom.wrap(at.z(), 2)});
@@ -143,12 +167,25 @@ void Simulation::build_initial_conditions() {
         store_.integer(field::material.name)[i] = body.material;
         store_.real(field::internal_energy.name)[i] = body.internal_energy;
       }
-      if (has_density) store_.real(field::density.name)[i] = body.density;
+      // The density the profile gives the node (capped at the cusp, DensityProfile::node_density):
+      // continuity density integrates from it, summation density starts its iteration there.
+      const double rho = profiled ? profile.node_density(p.norm(), pos.size()) : body.density;
+      if (has_density) store_.real(field::density.name)[i] = rho;
+      if (profiled) {
+        local_lo = std::min(local_lo, std::cbrt(node_mass / rho));
+        local_hi = std::max(local_hi, std::cbrt(node_mass / rho));
+      }
       ++i;
     }
     if (body.blast_energy > 0) deposit_blast(body, i - pos.size(), i);
     sdk::log::info("body " + body.name + ": " + std::to_string(pos.size()) + " nodes (" + body.placer.name +
                    "), node spacing " + std::to_string(placements[b].spacing) + " m");
+    if (profiled)
+      sdk::log::info("body " + body.name + ": " + std::string(profile_name(body.profile)) +
+                     " density profile, nodes moved radially; local spacing (m/rho)^(1/3) from " + sdk::format_number(local_lo) +
+                     " m (centre) to " + sdk::format_number(local_hi) + " m (surface); central density " +
+                     sdk::format_number(profile.node_density(0.0, pos.size())) + " kg/m^3, surface " +
+                     sdk::format_number(profile.density(body.radius)) + " kg/m^3");
   }
 }
 

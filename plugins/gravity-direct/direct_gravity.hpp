@@ -5,24 +5,15 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/gravity.hpp"
 #include "ejecta/sdk/parameters.hpp"
 #include "ejecta/sdk/particles.hpp"
+#include "ejecta/sdk/softening.hpp"
 
 namespace ejecta::plugins::gravity_direct {
-
-enum class SofteningKernel {
-  plummer,  // phi = -G m / sqrt(r^2 + eps^2)
-};
-
-struct DirectGravityOptions {
-  double G = 0.0;                          // [m^3 kg^-1 s^-2]
-  SofteningKernel kernel = SofteningKernel::plummer;
-  std::optional<double> softening;         // eps [m]; unset: softening_factor * scene spacing
-  double softening_factor = 0.5;           // dimensionless
-};
 
 class DirectGravity final : public sdk::Gravity {
  public:
@@ -32,16 +23,16 @@ class DirectGravity final : public sdk::Gravity {
 
   // From the resolved parameters (every declared name present, defaults filled in).
   explicit DirectGravity(const sdk::Parameters& parameters);
-  explicit DirectGravity(const DirectGravityOptions& options);
 
+  // Any softening: a kernel (compact support) or Plummer.
+  void bind(const sdk::GravityBindings& bindings) override;
   void declare_fields(sdk::ParticleStore& store) override;
   void setup(sdk::ParticleStore& store, const sdk::SceneInfo& scene) override;
   void compute(sdk::ParticleStore& store, const sdk::StepInfo& step) override;
-  // eps [m] once setup() has resolved it; the explicit `softening` (or 0) before.
+  // eps [m] once setup() has resolved it (the smallest when it follows h); 0 before.
   double softening_length() const override;
   std::string approximations() const override;
 
-  const DirectGravityOptions& options() const { return options_; }
   // Pair interactions evaluated by the last compute(): N (N - 1), 64-bit (LESSONS: counts of
   // pairs overflow 32 bits at N ~ 46,000).
   std::int64_t last_pair_count() const { return last_pair_count_; }
@@ -49,8 +40,8 @@ class DirectGravity final : public sdk::Gravity {
  private:
   void resolve_spans(sdk::ParticleStore& store);
 
-  DirectGravityOptions options_;
-  double eps_ = 0.0;
+  sdk::Softening softening_;
+  std::optional<sdk::KernelTable> kernel_;  // unset: Plummer
   bool set_up_ = false;
 
   // Resolved once per layout (setup(), or compute() after a resize): no lookup per pair.
@@ -64,6 +55,7 @@ class DirectGravity final : public sdk::Gravity {
   sdk::Vec3Span acceleration_;
   sdk::Vec3Span gravity_acceleration_;
   double* potential_ = nullptr;
+  std::vector<double> eps_, rs2_;  // per particle: eps and (support eps)^2
 
   std::int64_t last_pair_count_ = 0;
 };

@@ -1,5 +1,5 @@
 # An override of a key the component does not have.
-# expect: command line: --set physics.gravity.theta=0.7: error: unknown key 'theta' in physics.gravity (allowed: solver, G, softening_kernel, softening, softening_factor)
+# expect: command line: --set physics.gravity.theta=0.7: error: unknown key 'theta' in physics.gravity (allowed: solver, softening_kernel, G, softening, softening_factor, adaptive_softening)
 # set: physics.gravity.theta=0.7
 schema_version: 1
 bodies:

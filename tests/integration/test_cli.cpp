@@ -158,9 +158,17 @@ TEST(CliDescribe, GravityDirectPrintsItsParameters) {
   ASSERT_EQ(r.exit_code, 0) << show(r);
   EXPECT_NE(r.out.find("libejecta-gravity-direct.so"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("softening  (real [m], default unset, softening >= 0)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("softening_factor  (real, default 0.5, softening_factor > 0)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("softening_factor  (real, default unset, softening_factor > 0)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("G  (real [kg^-1 m^3 s^-2], default 6.6743e-11 kg^-1 m^3 s^-2, G > 0)"), std::string::npos)
       << r.out;
+}
+
+TEST(CliDescribe, GravityOctreePrintsItsParameters) {
+  const auto r = ejecta({"describe", "gravity", "octree"});
+  ASSERT_EQ(r.exit_code, 0) << show(r);
+  EXPECT_NE(r.out.find("libejecta-gravity-octree.so"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("theta  (real, default 0.5, 0 < theta <= 1.5)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("criterion  (one of: geometric, relative, default geometric)"), std::string::npos) << r.out;
 }
 
 TEST(CliDescribe, JsonHasTypesUnitsAndDefaults) {
@@ -173,7 +181,7 @@ TEST(CliDescribe, JsonHasTypesUnitsAndDefaults) {
   ASSERT_TRUE(params.count("softening") && params.count("softening_factor") && params.count("G")) << r.out;
   EXPECT_EQ(params["softening"]["type"], "real [m]");
   EXPECT_EQ(params["softening"]["unit"], "m");
-  EXPECT_EQ(params["softening_factor"]["default"], "0.5");
+  EXPECT_EQ(params["softening_factor"]["default"], "unset");  // depends on the law and the scene
   EXPECT_EQ(params["softening_factor"]["range"], "softening_factor > 0");
   EXPECT_FALSE(params["G"]["doc"].get<std::string>().empty());
 }
@@ -358,7 +366,8 @@ TEST(CliDocs, CommittedReferenceIsCurrent) {
       << "docs/reference.md is stale (a parameter declaration changed): run `build/release/bin/ejecta docs` "
          "from the source folder and commit the result";
   // Defaults in the reference are the declared ones (LESSONS: docs that contradict defaults).
-  EXPECT_NE(r.out.find("| `softening_factor` | real | 0.5 |"), std::string::npos);
+  EXPECT_NE(r.out.find("| `theta` | real | 0.5 |"), std::string::npos);
+  EXPECT_NE(r.out.find("| `adaptive_softening` | boolean | false |"), std::string::npos);
 }
 
 // ---- logging survives non-ASCII text (LESSONS: logging that dies silently) ----------------------

@@ -100,6 +100,20 @@ void expect_bitwise_restart(const std::function<std::vector<std::string>(const f
 
 TEST(Restart, TwoLegsAreBitwiseIdenticalToOneRun) { expect_bitwise_restart(common_args); }
 
+TEST(Restart, OctreeGravityRestartsBitwise) {
+  // The tree is rebuilt from the restored positions; the relative criterion reads last step's
+  // accelerations from the checkpoint, so both criteria continue exactly.
+  for (const char* criterion : {"geometric", "relative"}) {
+    SCOPED_TRACE(criterion);
+    expect_bitwise_restart([criterion](const fs::path& out) {
+      auto args = common_args(out);
+      args.insert(args.end(), {"--set", "physics.gravity.solver=octree", "--set",
+                               std::string("physics.gravity.criterion=") + criterion});
+      return args;
+    });
+  }
+}
+
 TEST(Restart, HydroWithContinuityDensityRestartsBitwise) {
   expect_bitwise_restart([](const fs::path& out) { return hydro_args(out, {}); });
 }

@@ -83,10 +83,10 @@ TEST(DirectGravity, SchemaDeclaresDefaultsAndRanges) {
   EXPECT_TRUE(s.find("softening")->optional());
   EXPECT_EQ(s.find("softening")->dimension, sdk::dim::length);
   ASSERT_NE(s.find("softening_factor"), nullptr);
-  EXPECT_EQ(std::get<double>(s.find("softening_factor")->default_value), 0.5);
-  ASSERT_NE(s.find("softening_kernel"), nullptr);
-  EXPECT_EQ(s.find("softening_kernel")->choices, std::vector<std::string>{"plummer"});
-  EXPECT_EQ(std::get<std::string>(s.find("softening_kernel")->default_value), "plummer");
+  // Its default depends on the law and the scene (1 x h, 1 or 0.5 x spacing): see softening.hpp.
+  EXPECT_TRUE(s.find("softening_factor")->optional());
+  // The law is the core key physics.gravity.softening_kernel, handed over by bind().
+  EXPECT_EQ(s.find("softening_kernel"), nullptr);
 }
 
 TEST(DirectGravity, TwoParticlesMatchThePlummerLaw) {
@@ -197,8 +197,6 @@ TEST(DirectGravity, RejectsBadParametersWhenBuiltDirectly) {
   EXPECT_THROW(DirectGravity(resolved({{"G", 0.0}})), sdk::InputError);
   EXPECT_THROW(DirectGravity(resolved({{"softening_factor", -1.0}})), sdk::InputError);
   EXPECT_THROW(DirectGravity(resolved({{"softening", -1.0}})), sdk::InputError);
-  EXPECT_THROW(DirectGravity(resolved({{"softening_kernel", std::string("spline")}})),
-               sdk::InputError);
   DirectGravity gravity(resolved({{"softening", 1.0}}));
   sdk::ParticleStore store;
   EXPECT_THROW(gravity.compute(store, sdk::StepInfo{}), sdk::RuntimeError);  // before setup()

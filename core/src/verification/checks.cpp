@@ -1,6 +1,7 @@
 // The verification checks of `ejecta verify` (checks.hpp has what each one measures).
 #include "ejecta/core/verification/checks.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -15,7 +16,9 @@
 #include "ejecta/core/verification/riemann.hpp"
 #include "ejecta/core/verification/run_output.hpp"
 #include "ejecta/core/verification/sedov.hpp"
+#include "ejecta/sdk/constants.hpp"
 #include "ejecta/sdk/error.hpp"
+#include "ejecta/sdk/format.hpp"
 
 namespace ejecta::core::verification {
 
@@ -394,6 +397,64 @@ CheckResult shock(const fs::path& dir, PluginLoader& loader, const Settings& s) 
   return r;
 }
 
+// The Evrard (1988) collapse: one sphere of ideal gas with rho ~ 1/r (profile: power-law,
+// profile_exponent: 1), at rest, under self-gravity and SPH; total energy against diagnostics.csv.
+CheckResult evrard(const fs::path& dir, PluginLoader& loader, const Settings& s) {
+  const Run run = open_run(dir, loader, s);
+  const Scenario& sc = run.scenario;
+  const std::string setup = " (the Evrard collapse: one gas sphere with rho ~ 1/r, at rest, under self-gravity and hydro)";
+  if (!sc.gravity) bad(s, "the run has no self-gravity (physics.gravity)" + setup);
+  if (!sc.hydro) bad(s, "the run has no hydrodynamics (physics.hydro)" + setup);
+  if (sc.bodies.size() != 1) bad(s, "the run has " + std::to_string(sc.bodies.size()) + " bodies, not one" + setup);
+  const BodySpec& b = sc.bodies.front();
+  if (b.shape != sdk::BodyShape::sphere) bad(s, "body '" + b.name + "' must be a sphere" + setup);
+  if (b.profile != ProfileKind::power_law || b.profile_exponent != 1.0)
+    bad(s, "body '" + b.name + "' must have `profile: power-law` with `profile_exponent: 1` (rho ~ 1/r), got profile " +
+               std::string(profile_name(b.profile)) +
+               (b.profile == ProfileKind::power_law ? " with exponent " + format_real(b.profile_exponent) : std::string{}));
+  const MaterialSpec& m = material_of(run, s, b);
+  if (m.eos.name != "ideal-gas")
+    bad(s, "material '" + m.name + "' must be an ideal gas (eos: ideal-gas), got eos '" + m.eos.name + "'");
+  if (b.velocity.norm() != 0.0) bad(s, "body '" + b.name + "' must start at rest" + setup);
+
+  // The run must have reached run.end_time: the last snapshot is written at the end.
+  const Snapshot last = read_snapshot(run.snapshots.back());
+  const double end_time = sc.run.real("end_time");
+  const auto t_ff_unit = sc.scene_units.find("t_ff");
+  const double t_ff = t_ff_unit != sc.scene_units.end() ? t_ff_unit->second.value : 0.0;
+  if (!(t_ff > 0.0)) bad(s, "the scenario defines no free-fall time t_ff");
+  if (!(last.time >= end_time * (1.0 - 1e-9)))
+    bad(s, "the run stopped at t = " + format_real(last.time) + " s = " + format_real(last.time / t_ff) +
+               " t_ff (the last snapshot, '" + last.path.filename().string() + "'), before run.end_time = " +
+               format_real(end_time) + " s = " + format_real(end_time / t_ff) +
+               " t_ff; run it to the end (raise run.max_steps?)");
+
+  const Diagnostics d = read_diagnostics(run.dir / "diagnostics.csv");
+  const std::vector<double> e_kin = d.column("e_kin"), e_int = d.column("e_int"), e_pot = d.column("e_pot"),
+                            e_tot = d.column("e_tot");
+  if (!(e_pot[0] < 0.0) || !std::isfinite(e_pot[0]))
+    bad(s, "'" + d.path.string() + "' starts with e_pot = " + format_real(e_pot[0]) +
+               " J: a self-gravitating sphere has a negative potential energy");
+  const double w0 = std::abs(e_pot[0]);
+  double error = 0.0, kin_peak = 0.0, int_peak = 0.0;
+  for (std::size_t r = 0; r < e_tot.size(); ++r) {
+    error = std::max(error, std::isfinite(e_tot[r]) ? std::abs(e_tot[r] - e_tot[0]) / w0 : kInf);
+    kin_peak = std::max(kin_peak, e_kin[r]);
+    int_peak = std::max(int_peak, e_int[r]);
+  }
+  const double gm_over_r = sdk::constants::G * b.mass() / b.radius;
+
+  CheckResult r = result_for(run, s, &last);
+  r.metrics.push_back(thresholded(s, "energy_error", error));
+  r.metrics.push_back(info("t_over_t_ff", last.time / t_ff));
+  r.metrics.push_back(info("kinetic_energy_peak", kin_peak / w0));  // max E_kin / |E_pot(0)|
+  r.metrics.push_back(info("thermal_energy_gain", e_int[0] > 0.0 ? int_peak / e_int[0] : kInf));  // max E_int / E_int(0)
+  r.metrics.push_back(info("potential_energy_initial", e_pot[0]));  // J; -(2/3) G M^2 / R unsoftened
+  r.metrics.push_back(info("internal_energy_over_gm_r", b.internal_energy / gm_over_r));  // 0.05 for Evrard
+  r.metrics.push_back(info("gamma", m.eos.params.has("gamma") ? m.eos.params.real("gamma") : 0.0));
+  return r;
+}
+
 // sum_i m_i |v_i| and sum_i m_i |x_i| |v_i| of a snapshot.
 std::pair<double, double> momentum_scales(const Snapshot& snap) {
   double p = 0.0, l = 0.0;
@@ -444,6 +505,215 @@ CheckResult momentum(const fs::path& dir, PluginLoader& loader, const Settings& 
   return r;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Gravity: the Kepler two-body orbit and the potential of a uniform sphere
+
+// G of the run's gravity solver (its `G` parameter; the SI value for a solver without one).
+double gravitational_constant(const Run& run, const Settings& s) {
+  if (!run.scenario.gravity)
+    bad(s, "the run (" + (run.dir / "resolved.yaml").string() +
+               ") has no physics.gravity: the check needs self-gravity (physics: {gravity: {solver: direct}})");
+  const sdk::Parameters& p = run.scenario.gravity->params;
+  return p.has("G") ? p.real("G") : sdk::constants::G;
+}
+
+// The snapshot's particles of each body, by BodyIDs.
+std::vector<std::vector<std::size_t>> particles_by_body(const Run& run, const Settings& s, const Snapshot& snap) {
+  if (snap.body.empty() && snap.size() > 0)
+    bad(s, "snapshot '" + snap.path.string() + "' has no BodyIDs dataset: cannot tell the bodies' particles apart");
+  std::vector<std::vector<std::size_t>> out(run.scenario.bodies.size());
+  for (std::size_t i = 0; i < snap.size(); ++i) {
+    const std::int64_t b = snap.body[i];
+    if (b < 0 || b >= static_cast<std::int64_t>(out.size()))
+      bad(s, "particle " + std::to_string(i) + " of '" + snap.path.string() + "' has BodyIDs = " + std::to_string(b) +
+                 ", but the run has " + std::to_string(out.size()) + " bodies");
+    out[static_cast<std::size_t>(b)].push_back(i);
+  }
+  return out;
+}
+
+Eigen::Vector3d position_of(const Snapshot& snap, std::size_t i) {
+  return {snap.position[0][i], snap.position[1][i], snap.position[2][i]};
+}
+Eigen::Vector3d velocity_of(const Snapshot& snap, std::size_t i) {
+  return {snap.velocity[0][i], snap.velocity[1][i], snap.velocity[2][i]};
+}
+
+// A relative two-body orbit: gm = G (m1 + m2), r and v the separation and relative velocity.
+struct Orbit {
+  double a = 0.0, e = 0.0, period = 0.0;
+};
+Orbit orbit_from(double gm, const Eigen::Vector3d& r, const Eigen::Vector3d& v) {
+  Orbit o;
+  const double energy = 0.5 * v.squaredNorm() - gm / r.norm();  // per reduced mass
+  o.a = -gm / (2.0 * energy);                                     // vis-viva; <= 0 when unbound
+  const Eigen::Vector3d e_vec = ((v.squaredNorm() - gm / r.norm()) * r - r.dot(v) * v) / gm;
+  o.e = e_vec.norm();
+  o.period = o.a > 0.0 ? 2.0 * sdk::constants::pi * std::sqrt(o.a * o.a * o.a / gm) : kInf;
+  return o;
+}
+
+std::string body_names(const Run& run) {
+  std::vector<std::string> names;
+  for (const auto& b : run.scenario.bodies) names.push_back("'" + b.name + "'");
+  return names.empty() ? "none" : join(names);
+}
+
+CheckResult kepler(const fs::path& dir, PluginLoader& loader, const Settings& s) {
+  const Run run = open_run(dir, loader, s);
+  const std::string resolved = (run.dir / "resolved.yaml").string();
+  const auto& bodies = run.scenario.bodies;
+  if (bodies.size() != 2)
+    bad(s, "a Kepler run has two bodies, each a point mass (count: 1); " + resolved + " has " +
+               std::to_string(bodies.size()) + " (" + body_names(run) + ")");
+  if (run.scenario.hydro)
+    bad(s, "a Kepler run is gravity only; " + resolved + " has physics.hydro (solver: " + run.scenario.hydro->name +
+               "): remove it, and the bodies' materials");
+  const double G = gravitational_constant(run, s);
+
+  const Snapshot first = read_snapshot(run.snapshots.front());
+  require_dataset(first, first.velocity[0], "Velocities");
+  const auto members = particles_by_body(run, s, first);
+  for (std::size_t b = 0; b < 2; ++b)
+    if (members[b].size() != 1)
+      bad(s, "body '" + bodies[b].name + "' has " + std::to_string(members[b].size()) + " nodes in '" +
+                 first.path.string() + "'; a point mass is one node: set bodies." + bodies[b].name + ".count: 1");
+
+  // The analytic orbit, from the scenario as it ran.
+  const double m1 = bodies[0].mass(), m2 = bodies[1].mass(), gm = G * (m1 + m2);
+  const Eigen::Vector3d r0 = bodies[1].position - bodies[0].position, v0 = bodies[1].velocity - bodies[0].velocity;
+  if (!(r0.norm() > 0.0)) bad(s, "bodies '" + bodies[0].name + "' and '" + bodies[1].name + "' start at one position");
+  const Orbit orbit = orbit_from(gm, r0, v0);
+  if (!(orbit.a > 0.0) || !(orbit.e < 1.0))
+    bad(s, "bodies '" + bodies[0].name + "' and '" + bodies[1].name + "' are not bound (relative speed " +
+               format_real(v0.norm()) + " m/s at " + format_real(r0.norm()) + " m, escape speed " +
+               format_real(std::sqrt(2.0 * gm / r0.norm())) + " m/s): the orbit does not close");
+  const double end_time = run.scenario.run.real("end_time");
+  const double periods = end_time / orbit.period;
+  const double whole = std::max(1.0, std::round(periods));
+  if (!(std::abs(periods - whole) <= s["period_tolerance"]))
+    bad(s, "run.end_time = " + format_real(end_time) + " s is " + sdk::format_number(periods) +
+               " periods of the orbit (P = 2 pi sqrt(a^3 / (G (m1 + m2))) = " + format_real(orbit.period) + " s, a = " +
+               sdk::format_number(orbit.a) + " m, e = " + sdk::format_number(orbit.e) +
+               "); the orbit closes only after a whole number of periods: set run.end_time = " +
+               format_real(whole * orbit.period) + " s (" + sdk::format_number(whole) + " P)");
+
+  const Snapshot last = read_snapshot(run.snapshots.back());
+  require_dataset(last, last.velocity[0], "Velocities");
+  if (!(std::abs(last.time - end_time) <= 1e-9 * end_time))
+    bad(s, "the last snapshot '" + last.path.string() + "' is at t = " + format_real(last.time) +
+               " s, not at run.end_time = " + format_real(end_time) + " s: did the run stop early (run.max_steps)?");
+  const auto at_end = particles_by_body(run, s, last);
+  if (at_end[0].size() != 1 || at_end[1].size() != 1)
+    bad(s, "the last snapshot '" + last.path.string() + "' does not hold one node per body");
+  const std::size_t i1 = at_end[0][0], i2 = at_end[1][0];
+  const Eigen::Vector3d r1 = position_of(last, i2) - position_of(last, i1);
+  const Eigen::Vector3d v1 = velocity_of(last, i2) - velocity_of(last, i1);
+  const Orbit end_orbit = orbit_from(gm, r1, v1);
+
+  // Conservation over diagnostics.csv, against the orbit's own energy G m1 m2 / (2 a) and angular
+  // momentum m1 m2 / (m1 + m2) |r x v| (the centre of mass's share is constant either way).
+  const Diagnostics d = read_diagnostics(run.dir / "diagnostics.csv");
+  const double e_scale = G * m1 * m2 / (2.0 * orbit.a);
+  const double l_scale = m1 * m2 / (m1 + m2) * r0.cross(v0).norm();
+  const std::vector<double> e = d.column("e_tot"), lx = d.column("lx"), ly = d.column("ly"), lz = d.column("lz");
+  double e_drift = 0.0, l_drift = 0.0;
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    const double de = std::abs(e[k] - e[0]) / e_scale;
+    const double dl = std::hypot(lx[k] - lx[0], ly[k] - ly[0], lz[k] - lz[0]) / l_scale;
+    e_drift = std::max(e_drift, std::isfinite(de) ? de : kInf);
+    l_drift = std::max(l_drift, std::isfinite(dl) ? dl : kInf);
+  }
+
+  CheckResult r = result_for(run, s, &last);
+  r.metrics.push_back(thresholded(s, "closure_error", (r1 - r0).norm() / orbit.a));
+  r.metrics.push_back(thresholded(s, "energy_drift", e_drift));
+  r.metrics.push_back(thresholded(s, "angular_momentum_drift", l_drift));
+  r.metrics.push_back(thresholded(s, "semi_major_axis_change", std::abs(end_orbit.a - orbit.a) / orbit.a));
+  r.metrics.push_back(thresholded(s, "eccentricity_change", std::abs(end_orbit.e - orbit.e)));
+  r.metrics.push_back(info("semi_major_axis", orbit.a));
+  r.metrics.push_back(info("eccentricity", orbit.e));
+  r.metrics.push_back(info("period", orbit.period));
+  r.metrics.push_back(info("periods", whole));
+  return r;
+}
+
+// The potential of a uniform sphere of mass M and radius R at distance r from its centre:
+// -G M (3 R^2 - r^2) / (2 R^3) inside, -G M / r outside.
+double uniform_sphere_potential(double G, double M, double R, double r) {
+  return r < R ? -G * M * (3.0 * R * R - r * r) / (2.0 * R * R * R) : -G * M / r;
+}
+
+CheckResult sphere_potential(const fs::path& dir, PluginLoader& loader, const Settings& s) {
+  const Run run = open_run(dir, loader, s);
+  const std::string resolved = (run.dir / "resolved.yaml").string();
+  const double G = gravitational_constant(run, s);
+  const Snapshot snap = read_snapshot(run.snapshots.front());
+  require_dataset(snap, snap.potential, "Potentials");
+  const auto members = particles_by_body(run, s, snap);
+
+  // The sphere is the one body of several nodes; the others are single-node probes.
+  const auto& bodies = run.scenario.bodies;
+  int sphere = -1;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    if (members[b].size() <= 1) continue;
+    if (sphere >= 0)
+      bad(s, "the check compares one uniform sphere, but bodies '" + bodies[static_cast<std::size_t>(sphere)].name +
+                 "' and '" + bodies[b].name + "' both have several nodes; other bodies may only be point-mass probes (count: 1)");
+    sphere = static_cast<int>(b);
+  }
+  if (sphere < 0) bad(s, resolved + " has no body of more than one node (bodies: " + body_names(run) + ")");
+  const BodySpec& body = bodies[static_cast<std::size_t>(sphere)];
+  if (body.shape != sdk::BodyShape::sphere) bad(s, "body '" + body.name + "' must be a sphere (shape: sphere)");
+  if (body.profile != ProfileKind::uniform)
+    bad(s, "body '" + body.name + "' has a density profile (bodies." + body.name +
+               ".profile); the check's reference is a uniform sphere (profile: uniform)");
+  if (snap.time != 0.0)
+    bad(s, "the first snapshot '" + snap.path.string() + "' is at t = " + format_real(snap.time) +
+               " s; the check compares the sphere as placed, at t = 0");
+
+  // The reference at each particle: the sphere's potential (its mass as placed, its radius)
+  // plus the point-mass potential of every probe but the particle itself.
+  const std::vector<std::size_t>& inside = members[static_cast<std::size_t>(sphere)];
+  double M = 0.0;
+  for (std::size_t i : inside) M += snap.mass[i];
+  std::vector<std::size_t> probes;
+  for (std::size_t b = 0; b < bodies.size(); ++b)
+    if (static_cast<int>(b) != sphere) probes.insert(probes.end(), members[b].begin(), members[b].end());
+  auto exact = [&](std::size_t i) {
+    const Eigen::Vector3d x = position_of(snap, i);
+    double phi = uniform_sphere_potential(G, M, body.radius, (x - body.position).norm());
+    for (std::size_t p : probes)
+      if (p != i) phi -= G * snap.mass[p] / (x - position_of(snap, p)).norm();
+    return phi;
+  };
+  auto rel_error = [&](std::size_t i) {
+    const double ref = exact(i);
+    const double err = std::abs(snap.potential[i] - ref) / std::abs(ref);
+    return std::isfinite(err) ? err : kInf;
+  };
+  double sum2 = 0.0, worst = 0.0, mean = 0.0;
+  for (std::size_t i : inside) {
+    const double err = rel_error(i);
+    sum2 += err * err;
+    worst = std::max(worst, err);
+    mean += (snap.potential[i] - exact(i)) / std::abs(exact(i));
+  }
+  double probe_worst = 0.0;
+  for (std::size_t p : probes) probe_worst = std::max(probe_worst, rel_error(p));
+
+  CheckResult r = result_for(run, s, &snap);
+  const double n = static_cast<double>(inside.size());
+  r.metrics.push_back(thresholded(s, "rms_rel_error", std::sqrt(sum2 / n)));
+  r.metrics.push_back(thresholded(s, "max_rel_error", worst));
+  if (!probes.empty()) r.metrics.push_back(thresholded(s, "probe_max_rel_error", probe_worst));
+  r.metrics.push_back(info("mean_rel_offset", mean / n));
+  r.metrics.push_back(info("sphere_nodes", n));
+  r.metrics.push_back(info("probes", static_cast<double>(probes.size())));
+  r.metrics.push_back(info("central_potential_exact", uniform_sphere_potential(G, M, body.radius, 0.0)));
+  return r;
+}
+
 }  // namespace
 
 bool CheckResult::passed() const {
@@ -474,11 +744,28 @@ const std::vector<VerificationProblem>& verification_problems() {
         {"plateau_pressure_rel_error", 0.05, true, "|median P - P1| / P1 on the plateau"},
         {"shock_position_rel_error", kInf, true, "|x_shock - D| / D (for information unless given)"},
         {"bin_width", 0.0, false, "bin width locating the shock [m]; 0: the initial spacing (V/N)^(1/3)"}}},
+      {"evrard",
+       "Evrard collapse (rho ~ 1/r gas sphere under self-gravity): total-energy conservation to run.end_time",
+       {{"energy_error", 2e-3, true, "max |E_tot(t) - E_tot(0)| / |E_pot(0)| (diagnostics.csv)"}}},
       {"momentum",
        "Conservation of linear and angular momentum over diagnostics.csv",
        {{"linear_momentum_drift", 1e-12, true, "max |p(t) - p(0)| / sum m |v|"},
         {"angular_momentum_drift", 1e-12, true,
          "max |l(t) - l(0)| / sum m |x| |v| (for information in a periodic domain unless given)"}}},
+      {"kepler",
+       "Two point masses on a bound orbit for a whole number of periods: the orbit closes, energy and angular momentum are kept",
+       {{"closure_error", 3e-3, true, "|r(t_end) - r(0)| / a of the separation vector r = x2 - x1"},
+        {"energy_drift", 1.5e-4, true, "max |e_tot - e_tot[0]| / (G m1 m2 / 2a) (diagnostics.csv)"},
+        {"angular_momentum_drift", 1e-12, true, "max |l(t) - l(0)| / (m1 m2 / (m1 + m2) |r x v|) (diagnostics.csv)"},
+        {"semi_major_axis_change", kInf, true, "|a(t_end) - a| / a (for information unless given)"},
+        {"eccentricity_change", kInf, true, "|e(t_end) - e| (for information unless given)"},
+        {"period_tolerance", 1e-6, false, "run.end_time / P may differ from a whole number by this much"}}},
+      {"sphere-potential",
+       "One uniform sphere (and optional point-mass probes): Potentials at t = 0 against -G M (3 R^2 - r^2) / (2 R^3) "
+       "inside, -G M / r outside",
+       {{"rms_rel_error", 1e-2, true, "rms over the sphere's nodes of |phi - phi_exact| / |phi_exact|"},
+        {"max_rel_error", 1.2e-2, true, "max over the sphere's nodes of |phi - phi_exact| / |phi_exact|"},
+        {"probe_max_rel_error", 1e-3, true, "max over the single-node probe bodies of |phi - phi_exact| / |phi_exact|"}}},
   };
   return list;
 }
@@ -525,6 +812,15 @@ CheckResult check_shock(const fs::path& run_dir, PluginLoader& loader, const Tol
 CheckResult check_momentum(const fs::path& run_dir, PluginLoader& loader, const Tolerances& t) {
   return run_named("momentum", momentum, run_dir, loader, t);
 }
+CheckResult check_kepler(const fs::path& run_dir, PluginLoader& loader, const Tolerances& t) {
+  return run_named("kepler", kepler, run_dir, loader, t);
+}
+CheckResult check_sphere_potential(const fs::path& run_dir, PluginLoader& loader, const Tolerances& t) {
+  return run_named("sphere-potential", sphere_potential, run_dir, loader, t);
+}
+CheckResult check_evrard(const fs::path& run_dir, PluginLoader& loader, const Tolerances& t) {
+  return run_named("evrard", evrard, run_dir, loader, t);
+}
 
 CheckResult run_check(std::string_view name, const fs::path& run_dir, PluginLoader& loader, const Tolerances& t) {
   const VerificationProblem& p = problem(name);  // the did-you-mean for an unknown name
@@ -532,6 +828,9 @@ CheckResult run_check(std::string_view name, const fs::path& run_dir, PluginLoad
   if (p.name == "sedov") return check_sedov(run_dir, loader, t);
   if (p.name == "static") return check_static(run_dir, loader, t);
   if (p.name == "shock") return check_shock(run_dir, loader, t);
+  if (p.name == "kepler") return check_kepler(run_dir, loader, t);
+  if (p.name == "sphere-potential") return check_sphere_potential(run_dir, loader, t);
+  if (p.name == "evrard") return check_evrard(run_dir, loader, t);
   return check_momentum(run_dir, loader, t);
 }
 

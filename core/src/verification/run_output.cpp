@@ -121,6 +121,7 @@ Snapshot read_snapshot_h5(const fs::path& file) {
     s.internal_energy = read_rows<double>(g, group_name, "InternalEnergies", n, 1, w);
     s.sound_speed = read_rows<double>(g, group_name, "SoundSpeeds", n, 1, w);
     s.smoothing_length = read_rows<double>(g, group_name, "SmoothingLengths", n, 1, w);
+    s.potential = read_rows<double>(g, group_name, "Potentials", n, 1, w);
     s.id = read_rows<std::int64_t>(g, group_name, "ParticleIDs", n, 1, w);
     s.body = read_rows<std::int64_t>(g, group_name, "BodyIDs", n, 1, w);
   }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "ejecta/core/radial_profile.hpp"
 #include "ejecta/sdk/domain.hpp"
 #include "ejecta/sdk/eos.hpp"
 #include "ejecta/sdk/parameters.hpp"
@@ -33,15 +34,21 @@ struct BodySpec {
   std::string name;
   int material = -1;  // index into Scenario::materials, -1 for none
   sdk::BodyShape shape = sdk::BodyShape::sphere;
-  double radius = 0.0, density = 0.0, internal_energy = 0.0;
+  double radius = 0.0, density = 0.0, internal_energy = 0.0;  // density: the mean density
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box edges
+  // Radial density profile of a sphere (radial_profile.hpp); `density` stays the mean, so the
+  // mass is density x volume whatever the profile.
+  ProfileKind profile = ProfileKind::uniform;
+  double profile_exponent = 1.0;  // power-law: rho ~ r^-n
+  double scale_radius = 0.0;      // plummer: a [m]
+  DensityProfile density_profile() const { return {profile, radius, density, profile_exponent, scale_radius}; }
   double blast_energy = 0.0, blast_radius = 0.0;   // point explosion (0: none / nearest node)
   std::int64_t nodes_across = 0, count = 0;
   std::uint64_t seed = 0;
   Eigen::Vector3d position = Eigen::Vector3d::Zero(), velocity = Eigen::Vector3d::Zero();
   ComponentChoice placer;
   double volume() const;
-  double mass() const { return density * volume(); }  // uniform
+  double mass() const { return density * volume(); }  // any profile: density is the mean
 };
 
 struct AnalysisSpec {
@@ -60,6 +67,15 @@ struct Scenario {
   std::vector<BodySpec> bodies;
   std::optional<ComponentChoice> gravity, hydro;
   std::string hydro_kernel;  // physics.hydro.kernel
+  // physics.gravity.softening_kernel as written (auto, plummer or a kernel name); the
+  // Simulation resolves `auto`.
+  std::string gravity_softening_kernel = "auto";
+  // The softening law in effect: `plummer` or a kernel name (`auto` resolved: the hydro kernel
+  // with hydro, cubic-spline without).
+  std::string softening_law() const {
+    if (gravity_softening_kernel != "auto") return gravity_softening_kernel;
+    return hydro ? hydro_kernel : std::string("cubic-spline");
+  }
   std::vector<ComponentChoice> timestep_criteria;
   sdk::Parameters timestep;  // dt_max, dt_min_fraction
   sdk::Parameters run;       // end_time, max_steps, checkpoint_every, threads, restart

@@ -8,7 +8,8 @@
 // Raise the major version for any incompatible change of the SDK headers' classes; the minor
 // version for additions that old plugins do not see. 2.0: Component::check_fields joined the
 // base class's virtual functions (every component's vtable changed) and the Hydro kind.
-#define EJECTA_ABI_MAJOR 2
+// 3.0: Gravity::bind (the softening law from the core), sdk::Softening, the core octree.
+#define EJECTA_ABI_MAJOR 3
 #define EJECTA_ABI_MINOR 0
 
 #define EJECTA_STR2_(x) #x

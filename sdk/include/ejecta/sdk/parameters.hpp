@@ -39,7 +39,7 @@ struct EJECTA_API ParamSpec {
   bool is_required = false;  // must be given in the scenario
   std::optional<double> min_value, max_value;  // inclusive unless *_exclusive
   bool min_exclusive = false, max_exclusive = false;
-  std::vector<std::string> choices;  // for ParamType::choice
+  std::vector<std::string> choices;  // for ParamType::choice (and or_words() of names())
   // For ParamType::string: the value names a component of this kind ("kernel"); the scenario
   // loader checks that it exists (with a did-you-mean) and the docs say what it names.
   std::string component_kind;
@@ -52,6 +52,9 @@ struct EJECTA_API ParamSpec {
   ParamSpec& range(double lo, double hi) { min_value = lo; max_value = hi; return *this; }
   ParamSpec& positive() { return min(0.0, true); }
   ParamSpec& names(std::string kind) { component_kind = std::move(kind); return *this; }
+  // With names(): words accepted beside the component names ("auto", "plummer"), kept in
+  // `choices`.
+  ParamSpec& or_words(std::vector<std::string> words) { choices = std::move(words); return *this; }
 
   bool optional() const { return !is_required && std::holds_alternative<std::monostate>(default_value); }
   std::string range_text() const;  // "0 <= theta <= 1.5", empty if unbounded

@@ -28,6 +28,35 @@
 //             the sums over the first snapshot (the last when everything starts at rest);
 //             threshold 1e-12 each. In a periodic domain angular momentum is not conserved
 //             (positions wrap), so there its drift is for information unless a threshold is given.
+//   kepler    Two point masses (exactly two bodies of one node each, gravity only): a, e and the
+//             period P = 2 pi sqrt(a^3 / (G (m1 + m2))) from the initial separation r and relative
+//             velocity v in resolved.yaml (vis-viva: 1/a = 2/|r| - |v|^2 / (G (m1 + m2))); the run must
+//             end after a whole number of periods (within period_tolerance) with its last snapshot at
+//             run.end_time. closure_error = |r(t_end) - r(0)| / a (threshold 3e-3);
+//             energy_drift = max |e_tot - e_tot[0]| / (G m1 m2 / 2a) (threshold 1.5e-4) and
+//             angular_momentum_drift = max |l - l[0]| / (m1 m2 / (m1 + m2) |r x v|) (threshold 1e-12)
+//             over diagnostics.csv; semi_major_axis_change |a_end - a| / a and eccentricity_change
+//             |e_end - e| from the last snapshot, for information. The thresholds sit above
+//             scenarios/verification/kepler.yaml (fixed step P/1000: closure 2.25e-3, energy 1.05e-4,
+//             both falling as dt^2): they pass for dt <= P/866 and fail at P/500.
+//   sphere-potential  One uniform sphere (the one body of several nodes; any other body must be a
+//             single-node probe): the first snapshot's Potentials (t = 0) against
+//             phi = -G M (3 R^2 - r^2) / (2 R^3) inside R and -G M / r outside (M the sphere's mass as
+//             placed, R its radius, r from its centre), plus -G m_p / |x - x_p| for every probe p.
+//             rms_rel_error and max_rel_error of |phi - phi_exact| / |phi_exact| over the sphere's
+//             nodes (thresholds 1e-2, 1.2e-2), probe_max_rel_error over the probes (threshold 1e-3);
+//             mean_rel_offset (signed) for information. The thresholds sit above
+//             scenarios/verification/sphere_potential.yaml (20 nodes across: rms 6.9e-3, max 8.5e-3,
+//             probes 5.7e-4 at 1.5 R); the interior error is an offset of about 0.7 (d/R)^2 (the lattice
+//             sum lacks each node's own mass), so a coarser sphere needs larger thresholds.
+//   evrard    Evrard (1988) collapse: one sphere of ideal gas with rho ~ 1/r (profile: power-law,
+//             profile_exponent: 1), at rest, with physics.gravity and physics.hydro, run to its
+//             run.end_time (the last snapshot's time; a run that stopped early is refused):
+//             energy_error = max_t |E_tot(t) - E_tot(0)| / |E_pot(0)| over diagnostics.csv
+//             (threshold 2e-3). For information: t_over_t_ff (the time reached in free-fall times
+//             of the mean density), kinetic_energy_peak = max E_kin / |E_pot(0)|,
+//             thermal_energy_gain = max E_int / E_int(0), potential_energy_initial [J],
+//             internal_energy_over_gm_r = u / (G M / R) (0.05 in Evrard's setup) and gamma.
 //
 // Every threshold, and each problem's parameters (sod: half_width; sedov: bin_width, xi0;
 // shock: bin_width), can be overridden by name (Tolerances; `--tolerance NAME=VALUE`). A metric
@@ -78,7 +107,7 @@ struct VerificationProblem {
   std::vector<CheckSetting> settings;
 };
 
-// sod, sedov, static, shock, momentum, with their settings.
+// Every problem described above (sod, sedov, ..., kepler, sphere-potential), with its settings.
 const std::vector<VerificationProblem>& verification_problems();
 std::vector<std::string> verification_problem_names();
 
@@ -92,6 +121,10 @@ CheckResult check_static(const std::filesystem::path& run_dir, PluginLoader& loa
 CheckResult check_shock(const std::filesystem::path& run_dir, PluginLoader& loader, const Tolerances& tolerances = {});
 CheckResult check_momentum(const std::filesystem::path& run_dir, PluginLoader& loader,
                            const Tolerances& tolerances = {});
+CheckResult check_kepler(const std::filesystem::path& run_dir, PluginLoader& loader, const Tolerances& tolerances = {});
+CheckResult check_sphere_potential(const std::filesystem::path& run_dir, PluginLoader& loader,
+                                   const Tolerances& tolerances = {});
+CheckResult check_evrard(const std::filesystem::path& run_dir, PluginLoader& loader, const Tolerances& tolerances = {});
 
 // Dispatches by problem name; an unknown name throws sdk::InputError with a did-you-mean.
 CheckResult run_check(std::string_view problem, const std::filesystem::path& run_dir, PluginLoader& loader,

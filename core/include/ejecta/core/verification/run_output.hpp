@@ -21,6 +21,7 @@ struct Snapshot {
   std::array<std::vector<double>, 3> position, velocity;  // Coordinates - Shift, Velocities
   std::vector<double> mass;                               // Masses (always present)
   std::vector<double> density, pressure, internal_energy, sound_speed, smoothing_length;
+  std::vector<double> potential;  // Potentials [J/kg] (runs with gravity)
   std::vector<std::int64_t> id, body;  // ParticleIDs, BodyIDs
 };
 

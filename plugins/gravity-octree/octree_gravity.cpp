@@ -1,0 +1,472 @@
+#include "octree_gravity.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+
+#include "ejecta/sdk/fields.hpp"
+#include "ejecta/sdk/format.hpp"
+#include "ejecta/sdk/gravity_sums.hpp"
+
+namespace ejecta::plugins::gravity_octree {
+namespace {
+
+constexpr const char* kLabel = "gravity.octree";
+namespace gravity = sdk::gravity;
+
+// One thread's interaction lists for the group it is walking, kept between groups and steps
+// so that the walk allocates nothing once the lists have grown.
+struct Lists {
+  std::vector<double> px, py, pz, pm, peps, prs2;  // particles of opened leaves
+  std::vector<std::uint32_t> pid;
+  std::vector<std::uint32_t> accepted;                         // node indices
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> ranges;  // (first, count) of opened leaves
+  std::vector<double> nx, ny, nz, nm, qxx, qyy, qzz, qxy, qxz, qyz;  // accepted nodes
+  void clear() {
+    for (auto* v : {&px, &py, &pz, &pm, &peps, &prs2, &nx, &ny, &nz, &nm, &qxx, &qyy, &qzz, &qxy, &qxz, &qyz})
+      v->clear();
+    pid.clear();
+  }
+};
+
+// Sums for every target of one group against its lists, compiled for three x86-64 levels
+// (EJECTA_SIMD_CLONES) like gravity.direct's pair loop.
+EJECTA_SIMD_CLONES __attribute__((noinline)) void evaluate_group(
+    const sdk::KernelTable& kernel, const gravity::Sources& src, const gravity::Multipoles& nodes,
+    bool quadrupole, bool uniform, const double* x, const double* y, const double* z, const double* eps,
+    const double* rs2, std::uint32_t first, std::uint32_t count, gravity::Sums* out) {
+  for (std::uint32_t k = 0; k < count; ++k) {
+    const std::uint32_t p = first + k;
+    gravity::Target t;
+    t.x = x[p];
+    t.y = y[p];
+    t.z = z[p];
+    t.eps = eps[p];
+    t.rs2 = rs2[p];
+    t.self = p;
+    gravity::Sums s;
+#define EJECTA_CALL(P)                                                    \
+  if (uniform) gravity::accumulate_softened<P, true>(kernel, src, 0, src.n, t, s); \
+  else gravity::accumulate_softened<P, false>(kernel, src, 0, src.n, t, s)
+    EJECTA_KERNEL_WIDTH_SWITCH(kernel, EJECTA_CALL)
+#undef EJECTA_CALL
+    if (quadrupole) gravity::accumulate_multipoles<true>(nodes, t, s);
+    else gravity::accumulate_multipoles<false>(nodes, t, s);
+    out[k] = s;
+  }
+}
+
+Criterion parse_criterion(const std::string& word) {
+  if (word == "relative") return Criterion::relative;
+  return Criterion::geometric;
+}
+
+}  // namespace
+
+sdk::ParameterSchema OctreeGravity::schema() {
+  sdk::ParameterSchema s;
+  sdk::add_softening_parameters(s);
+  s.real("theta", sdk::dim::none,
+         "Opening angle: a node of size l is used as a multipole when its centre of mass is farther "
+         "than l / theta + delta from every point of the target group (smaller: more accurate, "
+         "slower; 0.5 gives an rms force error of ~1e-4-1e-3, docs/benchmarks.md)")
+      .def(0.5)
+      .positive()
+      .max(1.5);
+  s.choice("criterion", {"geometric", "relative"},
+           "Opening criterion: geometric (theta), or relative (GADGET: G M l^2 / d^4 <= alpha |a_old|, "
+           "geometric on the first step)")
+      .def(std::string("geometric"));
+  s.real("alpha", sdk::dim::none, "Relative criterion's tolerance on the force error per node, as a fraction of |a|")
+      .def(0.005)
+      .positive();
+  s.boolean("quadrupole", "Quadrupole moments on the nodes (false: monopoles only, ~3x the error at equal theta)")
+      .def(true);
+  s.integer("leaf_size", "Largest number of particles in a tree leaf").def(std::int64_t{16}).min(1).max(1024);
+  s.integer("group_size", "Largest number of targets sharing one tree walk").def(std::int64_t{64}).min(1).max(4096);
+  s.integer("rebuild_every",
+            "Steps between tree rebuilds; in between the tree is refitted (boxes and moments recomputed "
+            "for the new positions, order kept). 1: rebuild every step")
+      .def(std::int64_t{1})
+      .min(1);
+  return s;
+}
+
+OctreeGravity::OctreeGravity(const sdk::Parameters& p) : softening_(p, kLabel) {
+  options_.theta = p.real("theta");
+  options_.criterion = parse_criterion(p.string("criterion"));
+  options_.alpha = p.real("alpha");
+  options_.quadrupole = p.boolean("quadrupole");
+  options_.leaf_size = static_cast<int>(p.integer("leaf_size"));
+  options_.group_size = static_cast<int>(p.integer("group_size"));
+  options_.rebuild_every = static_cast<int>(p.integer("rebuild_every"));
+  if (!(options_.theta > 0.0 && options_.theta <= 1.5))
+    throw sdk::InputError(std::string(kLabel) + ": theta must be in (0, 1.5], got " + sdk::format_number(options_.theta));
+  if (!(options_.alpha > 0.0 && std::isfinite(options_.alpha)))
+    throw sdk::InputError(std::string(kLabel) + ": alpha must be > 0, got " + sdk::format_number(options_.alpha));
+  if (options_.leaf_size < 1 || options_.group_size < 1 || options_.rebuild_every < 1)
+    throw sdk::InputError(std::string(kLabel) + ": leaf_size, group_size and rebuild_every must be >= 1");
+}
+
+void OctreeGravity::bind(const sdk::GravityBindings& bindings) {
+  if (!bindings.softening_kernel)
+    throw sdk::InputError(std::string(kLabel) +
+                          ": Plummer softening has no compact support, so a tree node never stands "
+                          "for exactly Newtonian pairs; set physics.gravity.softening_kernel to a "
+                          "kernel (auto, cubic-spline, wendland-c2, ...; a cubic-spline eps of 1.4 "
+                          "x a Plummer eps has the same central potential) or use solver: direct");
+  kernel_ = bindings.softening_kernel;
+}
+
+void OctreeGravity::declare_fields(sdk::ParticleStore& store) {
+  store.declare(sdk::field::position);
+  store.declare(sdk::field::mass);
+  store.declare(sdk::field::acceleration);
+  store.declare(sdk::field::gravity_acceleration);
+  store.declare(sdk::field::potential);
+}
+
+void OctreeGravity::setup(sdk::ParticleStore& store, const sdk::SceneInfo& scene) {
+  if (!kernel_) throw sdk::RuntimeError(std::string(kLabel) + ": setup() called before bind()");
+  softening_.setup(kernel_, store, scene);
+  set_up_ = true;
+}
+
+double OctreeGravity::softening_length() const { return set_up_ ? softening_.length() : 0.0; }
+
+std::string OctreeGravity::approximations() const {
+  std::string text = "Barnes-Hut tree, ";
+  text += options_.quadrupole ? "quadrupole" : "monopole";
+  if (options_.criterion == Criterion::geometric) text += ", theta = " + sdk::format_number(options_.theta);
+  else text += ", relative criterion alpha = " + sdk::format_number(options_.alpha);
+  if (options_.rebuild_every > 1)
+    text += ", rebuilt every " + std::to_string(options_.rebuild_every) + " steps (refitted in between)";
+  return text + "; " + softening_.describe(kernel_);
+}
+
+void OctreeGravity::compute_moments(const sdk::ParticleStore& /*store*/) {
+  const sdk::Octree& t = tree_;
+  const std::size_t nn = t.nodes();
+  for (auto* v : {&mass_, &cx_, &cy_, &cz_, &qxx_, &qyy_, &qzz_, &qxy_, &qxz_, &qyz_, &eps_max_,
+                  &b_max_, &r_open_, &size_})
+    v->assign(nn, 0.0);
+  const double* x = t.x();
+  const double* y = t.y();
+  const double* z = t.z();
+
+  // Leaves from their particles: mass, centre of mass, then the quadrupole about it.
+#pragma omp parallel for schedule(dynamic, 64)
+  for (std::size_t nd = 0; nd < nn; ++nd) {
+    if (!t.is_leaf(nd)) continue;
+    const std::uint32_t b = t.first(nd), e = b + t.count(nd);
+    double M = 0, sx = 0, sy = 0, sz = 0, em = 0;
+    for (std::uint32_t p = b; p < e; ++p) {
+      M += m_[p];
+      sx += m_[p] * x[p];
+      sy += m_[p] * y[p];
+      sz += m_[p] * z[p];
+      em = std::max(em, eps_[p]);
+    }
+    const double inv = M > 0 ? 1.0 / M : 0.0;
+    const double c[3] = {M > 0 ? sx * inv : x[b], M > 0 ? sy * inv : y[b], M > 0 ? sz * inv : z[b]};
+    double q[6] = {0, 0, 0, 0, 0, 0}, bm = 0;
+    for (std::uint32_t p = b; p < e; ++p) {
+      const double dx = x[p] - c[0], dy = y[p] - c[1], dz = z[p] - c[2];
+      const double s2 = dx * dx + dy * dy + dz * dz;
+      q[0] += m_[p] * (3 * dx * dx - s2);
+      q[1] += m_[p] * (3 * dy * dy - s2);
+      q[2] += m_[p] * (3 * dz * dz - s2);
+      q[3] += m_[p] * 3 * dx * dy;
+      q[4] += m_[p] * 3 * dx * dz;
+      q[5] += m_[p] * 3 * dy * dz;
+      bm = std::max(bm, s2);
+    }
+    mass_[nd] = M;
+    cx_[nd] = c[0];
+    cy_[nd] = c[1];
+    cz_[nd] = c[2];
+    qxx_[nd] = q[0];
+    qyy_[nd] = q[1];
+    qzz_[nd] = q[2];
+    qxy_[nd] = q[3];
+    qxz_[nd] = q[4];
+    qyz_[nd] = q[5];
+    eps_max_[nd] = em;
+    b_max_[nd] = std::sqrt(bm);
+  }
+  // Every other node from its children, deepest first (children follow their parent, so a
+  // reverse sweep sees them first): the parallel-axis theorem shifts each child's quadrupole to
+  // the parent's centre of mass, Q += M_c (3 s s^T - s^2 I), s = com_c - com.
+  for (std::size_t nd = nn; nd-- > 0;) {
+    if (t.is_leaf(nd)) continue;
+    double M = 0, sx = 0, sy = 0, sz = 0, em = 0;
+    for (std::uint32_t ch = static_cast<std::uint32_t>(nd) + 1; ch < t.next(nd); ch = t.next(ch)) {
+      M += mass_[ch];
+      sx += mass_[ch] * cx_[ch];
+      sy += mass_[ch] * cy_[ch];
+      sz += mass_[ch] * cz_[ch];
+      em = std::max(em, eps_max_[ch]);
+    }
+    const double* lo = t.box_lo(nd);
+    const double* hi = t.box_hi(nd);
+    const double c[3] = {M > 0 ? sx / M : 0.5 * (lo[0] + hi[0]), M > 0 ? sy / M : 0.5 * (lo[1] + hi[1]),
+                         M > 0 ? sz / M : 0.5 * (lo[2] + hi[2])};
+    double q[6] = {0, 0, 0, 0, 0, 0}, bm = 0;
+    for (std::uint32_t ch = static_cast<std::uint32_t>(nd) + 1; ch < t.next(nd); ch = t.next(ch)) {
+      const double dx = cx_[ch] - c[0], dy = cy_[ch] - c[1], dz = cz_[ch] - c[2];
+      const double s2 = dx * dx + dy * dy + dz * dz;
+      const double mc = mass_[ch];
+      q[0] += qxx_[ch] + mc * (3 * dx * dx - s2);
+      q[1] += qyy_[ch] + mc * (3 * dy * dy - s2);
+      q[2] += qzz_[ch] + mc * (3 * dz * dz - s2);
+      q[3] += qxy_[ch] + mc * 3 * dx * dy;
+      q[4] += qxz_[ch] + mc * 3 * dx * dz;
+      q[5] += qyz_[ch] + mc * 3 * dy * dz;
+      bm = std::max(bm, std::sqrt(s2) + b_max_[ch]);
+    }
+    // The farthest corner of the box bounds b_max too; keep the tighter bound.
+    double corner = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double d = std::max(c[k] - lo[k], hi[k] - c[k]);
+      corner += d * d;
+    }
+    mass_[nd] = M;
+    cx_[nd] = c[0];
+    cy_[nd] = c[1];
+    cz_[nd] = c[2];
+    qxx_[nd] = q[0];
+    qyy_[nd] = q[1];
+    qzz_[nd] = q[2];
+    qxy_[nd] = q[3];
+    qxz_[nd] = q[4];
+    qyz_[nd] = q[5];
+    eps_max_[nd] = em;
+    b_max_[nd] = std::min(bm, std::sqrt(corner));
+  }
+  // Sizes and the geometric opening radius l / theta + delta.
+#pragma omp parallel for schedule(static)
+  for (std::size_t nd = 0; nd < nn; ++nd) {
+    const double* lo = t.box_lo(nd);
+    const double* hi = t.box_hi(nd);
+    const double* cc = t.cell_centre(nd);
+    const double l = std::max({t.cell_side(nd), hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+    const double dx = cx_[nd] - cc[0], dy = cy_[nd] - cc[1], dz = cz_[nd] - cc[2];
+    size_[nd] = l;
+    r_open_[nd] = l / options_.theta + std::sqrt(dx * dx + dy * dy + dz * dz);
+  }
+}
+
+void OctreeGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& step) {
+  if (!set_up_) throw sdk::RuntimeError(std::string(kLabel) + ": compute() called before setup()");
+  const std::size_t n = store.size();
+  const sdk::ConstVec3Span pos = std::as_const(store).vec3(sdk::field::position.name);
+  const std::span<const double> mass = std::as_const(store).real(sdk::field::mass.name);
+  sdk::Vec3Span acc = store.vec3(sdk::field::acceleration.name);
+  sdk::Vec3Span grav = store.vec3(sdk::field::gravity_acceleration.name);
+  std::span<double> potential = store.real(sdk::field::potential.name);
+
+  stats_ = {};
+  // Rebuilt on steps that are multiples of rebuild_every (by step number, so a run and its
+  // restart agree on the schedule) and whenever the tree does not match the store.
+  const bool rebuild = tree_.size() != n || step.step % options_.rebuild_every == 0;
+  if (rebuild) {
+    tree_.build(pos, options_.leaf_size);
+    groups_ = tree_.groups(options_.group_size);
+  } else {
+    tree_.refit(pos);
+  }
+  stats_.rebuilt = rebuild;
+  stats_.nodes = static_cast<std::int64_t>(tree_.nodes());
+  stats_.groups = static_cast<std::int64_t>(groups_.size());
+  if (n == 0) return;
+
+  eps_by_particle_.resize(n);
+  softening_.fill(store, eps_by_particle_);
+  m_.resize(n);
+  eps_.resize(n);
+  rs2_.resize(n);
+  ids_.resize(n);
+  const double support = kernel_->support();
+  const auto order = tree_.order();
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = order[k];
+    m_[k] = mass[i];
+    eps_[k] = eps_by_particle_[i];
+    rs2_[k] = (support * eps_[k]) * (support * eps_[k]);
+    ids_[k] = static_cast<std::uint32_t>(k);
+  }
+  compute_moments(store);
+
+  // The relative criterion needs last step's |a|; on the first step (all zero) it falls back to
+  // the geometric one. Read from the store, so a restart from a checkpoint continues exactly.
+  const bool relative = options_.criterion == Criterion::relative;
+  const double G = softening_.G();
+  const double alpha = options_.alpha;
+  const bool quadrupole = options_.quadrupole;
+  const bool uniform = !softening_.from_smoothing_length();
+  const double* tx = tree_.x();
+  const double* ty = tree_.y();
+  const double* tz = tree_.z();
+  const std::size_t nn = tree_.nodes();
+  const std::int64_t ngroups = static_cast<std::int64_t>(groups_.size());
+
+  // Packed node data for the walk.
+  walk_.resize(nn);
+#pragma omp parallel for schedule(static)
+  for (std::size_t nd = 0; nd < nn; ++nd) {
+    WalkNode& w = walk_[nd];
+    for (int k = 0; k < 3; ++k) {
+      w.lo[k] = tree_.box_lo(nd)[k];
+      w.hi[k] = tree_.box_hi(nd)[k];
+    }
+    w.com[0] = cx_[nd];
+    w.com[1] = cy_[nd];
+    w.com[2] = cz_[nd];
+    w.r_open2 = r_open_[nd] * r_open_[nd];
+    w.b_max2 = b_max_[nd] * b_max_[nd];
+    w.soft = support * eps_max_[nd];
+    w.mass_l2 = mass_[nd] * size_[nd] * size_[nd];
+    w.next = tree_.next(nd);
+  }
+  const WalkNode* walk = walk_.data();
+
+  static thread_local Lists lists;
+  static thread_local std::vector<gravity::Sums> sums;
+  std::int64_t pp = 0, pn = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : pp, pn)
+  for (std::int64_t gi = 0; gi < ngroups; ++gi) {
+    const sdk::Octree::Group& group = groups_[static_cast<std::size_t>(gi)];
+    const std::uint32_t first = group.first, count = group.count;
+    // The group's box and largest softening: those of its sibling nodes together.
+    double glo[3], ghi[3], gsoft = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      glo[k] = std::numeric_limits<double>::infinity();
+      ghi[k] = -glo[k];
+    }
+    for (std::uint32_t g = group.first_node;; g = tree_.next(g)) {
+      for (int k = 0; k < 3; ++k) {
+        glo[k] = std::min(glo[k], tree_.box_lo(g)[k]);
+        ghi[k] = std::max(ghi[k], tree_.box_hi(g)[k]);
+      }
+      gsoft = std::max(gsoft, support * eps_max_[g]);
+      if (g == group.last_node) break;
+    }
+    double amin = 0.0;
+    if (relative) {
+      amin = std::numeric_limits<double>::infinity();
+      for (std::uint32_t p = first; p < first + count; ++p) {
+        const std::uint32_t i = order[p];
+        amin = std::min(amin, std::sqrt(grav.x[i] * grav.x[i] + grav.y[i] * grav.y[i] + grav.z[i] * grav.z[i]));
+      }
+    }
+    const bool use_relative = relative && amin > 0.0 && std::isfinite(amin);
+
+    // The walk only records what it accepts (node indices, leaf particle ranges); the lists
+    // are gathered into arrays afterwards in tight loops.
+    lists.clear();
+    lists.accepted.clear();
+    lists.ranges.clear();
+    for (std::uint32_t nd = 0; nd < nn;) {
+      const WalkNode& w = walk[nd];
+      // Cheapest test first: the distance from the centre of mass to the group's box.
+      double d2 = 0;
+      for (int k = 0; k < 3; ++k) {
+        const double d = std::max({0.0, glo[k] - w.com[k], w.com[k] - ghi[k]});
+        d2 += d * d;
+      }
+      bool accept = d2 > w.b_max2 && (use_relative ? G * w.mass_l2 <= alpha * amin * d2 * d2 : d2 > w.r_open2);
+      if (accept) {  // then every pair it stands for must be beyond the softening
+        double gap2 = 0;
+        for (int k = 0; k < 3; ++k) {
+          const double gap = std::max({0.0, w.lo[k] - ghi[k], glo[k] - w.hi[k]});
+          gap2 += gap * gap;
+        }
+        const double soft = std::max(w.soft, gsoft);
+        accept = gap2 > 0.0 && gap2 > soft * soft;
+      }
+      if (accept) {
+        lists.accepted.push_back(nd);
+        nd = w.next;
+      } else if (w.next == nd + 1) {  // a leaf
+        lists.ranges.push_back({tree_.first(nd), tree_.count(nd)});
+        nd = w.next;
+      } else {
+        ++nd;
+      }
+    }
+    for (const auto& [b, c] : lists.ranges) {
+      lists.px.insert(lists.px.end(), tx + b, tx + b + c);
+      lists.py.insert(lists.py.end(), ty + b, ty + b + c);
+      lists.pz.insert(lists.pz.end(), tz + b, tz + b + c);
+      lists.pm.insert(lists.pm.end(), m_.data() + b, m_.data() + b + c);
+      lists.peps.insert(lists.peps.end(), eps_.data() + b, eps_.data() + b + c);
+      lists.prs2.insert(lists.prs2.end(), rs2_.data() + b, rs2_.data() + b + c);
+      lists.pid.insert(lists.pid.end(), ids_.data() + b, ids_.data() + b + c);
+    }
+    const std::size_t na = lists.accepted.size();
+    for (auto* v : {&lists.nx, &lists.ny, &lists.nz, &lists.nm, &lists.qxx, &lists.qyy, &lists.qzz, &lists.qxy,
+                    &lists.qxz, &lists.qyz})
+      v->resize(na);
+    for (std::size_t a = 0; a < na; ++a) {
+      const std::uint32_t nd = lists.accepted[a];
+      lists.nx[a] = cx_[nd];
+      lists.ny[a] = cy_[nd];
+      lists.nz[a] = cz_[nd];
+      lists.nm[a] = mass_[nd];
+      lists.qxx[a] = qxx_[nd];
+      lists.qyy[a] = qyy_[nd];
+      lists.qzz[a] = qzz_[nd];
+      lists.qxy[a] = qxy_[nd];
+      lists.qxz[a] = qxz_[nd];
+      lists.qyz[a] = qyz_[nd];
+    }
+
+    gravity::Sources src;
+    src.x = lists.px.data();
+    src.y = lists.py.data();
+    src.z = lists.pz.data();
+    src.m = lists.pm.data();
+    src.eps = lists.peps.data();
+    src.rs2 = lists.prs2.data();
+    src.ids = lists.pid.data();
+    src.n = static_cast<std::int64_t>(lists.px.size());
+    gravity::Multipoles nodes;
+    nodes.x = lists.nx.data();
+    nodes.y = lists.ny.data();
+    nodes.z = lists.nz.data();
+    nodes.m = lists.nm.data();
+    nodes.qxx = lists.qxx.data();
+    nodes.qyy = lists.qyy.data();
+    nodes.qzz = lists.qzz.data();
+    nodes.qxy = lists.qxy.data();
+    nodes.qxz = lists.qxz.data();
+    nodes.qyz = lists.qyz.data();
+    nodes.n = static_cast<std::int64_t>(lists.nx.size());
+    sums.resize(count);
+    evaluate_group(*kernel_, src, nodes, quadrupole, uniform, tx, ty, tz, eps_.data(), rs2_.data(), first, count,
+                   sums.data());
+    pp += static_cast<std::int64_t>(count) * (src.n - 1);
+    pn += static_cast<std::int64_t>(count) * nodes.n;
+    for (std::uint32_t k = 0; k < count; ++k) {
+      const std::uint32_t i = order[first + k];
+      const gravity::Sums& s = sums[k];
+      const double gx = G * s.ax, gy = G * s.ay, gz = G * s.az;
+      grav.x[i] = gx;
+      grav.y[i] = gy;
+      grav.z[i] = gz;
+      acc.x[i] += gx;  // the scheduler zeroed "acceleration" before gathering rates
+      acc.y[i] += gy;
+      acc.z[i] += gz;
+      potential[i] = -G * s.phi;
+    }
+  }
+  stats_.particle_interactions = pp;
+  stats_.node_interactions = pn;
+}
+
+}  // namespace ejecta::plugins::gravity_octree

@@ -1,0 +1,105 @@
+#pragma once
+// gravity.octree: Barnes-Hut self-gravity on the core's octree (sdk/octree.hpp).
+//
+// Per step: build the tree (or refit it, `rebuild_every`), compute each node's mass, centre of
+// mass, traceless quadrupole and largest softening bottom-up, then walk the tree once per
+// *group* of nearby targets (a node of at most group_size particles): a node is accepted as a
+// multipole when it passes the opening criterion for every point of the group's box, its
+// particles are taken one by one when its leaf must be opened. The group's targets then sum
+// the same interaction lists (gravity_sums.hpp, the loops gravity.direct runs), vectorised.
+//
+// Acceptance of node n by a group with box B (all three must hold):
+//   geometric (Barnes & Hut 1986, with Barnes 1994's centre-of-mass offset): d > l / theta + delta,
+//     d the distance from n's centre of mass to B, l = n's size (cell side, or its box extent if
+//     particles have drifted out since the build), delta = |com - cell centre|;
+//   or relative (Springel 2005, MNRAS 364, 1105, eq. 18): G M l^2 / d^4 <= alpha |a_old|, with
+//     |a_old| the smallest previous gravitational acceleration in the group (geometric on the
+//     first step, where there is none);
+//   convergence: d > b_max, the largest distance of n's particles from its centre of mass;
+//   softening: the gap between n's box and B exceeds support * max(eps) of both, so every pair
+//     the multipole stands for is exactly Newtonian (kernel softening has compact support;
+//     Plummer softening has none and is refused).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ejecta/sdk/gravity.hpp"
+#include "ejecta/sdk/octree.hpp"
+#include "ejecta/sdk/parameters.hpp"
+#include "ejecta/sdk/particles.hpp"
+#include "ejecta/sdk/softening.hpp"
+
+namespace ejecta::plugins::gravity_octree {
+
+enum class Criterion { geometric, relative };
+
+struct OctreeOptions {
+  double theta = 0.5;
+  Criterion criterion = Criterion::geometric;
+  double alpha = 0.005;
+  bool quadrupole = true;
+  int leaf_size = 16;
+  int group_size = 64;
+  int rebuild_every = 1;
+};
+
+// Interactions of the last compute() (64-bit: LESSONS).
+struct OctreeStats {
+  std::int64_t particle_interactions = 0;  // target-particle pairs
+  std::int64_t node_interactions = 0;      // target-node (multipole) pairs
+  std::int64_t nodes = 0;
+  std::int64_t groups = 0;
+  bool rebuilt = false;
+};
+
+// What the walk reads of a node, packed together (two cache lines per visit, not ten arrays).
+struct WalkNode {
+  double lo[3], hi[3];  // box
+  double com[3];
+  double r_open2;       // (l / theta + delta)^2
+  double b_max2;        // (largest particle distance from com)^2
+  double soft;          // support * largest eps
+  double mass_l2;       // M l^2 (relative criterion)
+  std::uint32_t next;
+};
+
+class OctreeGravity final : public sdk::Gravity {
+ public:
+  static constexpr const char* name = "octree";
+  static sdk::ParameterSchema schema();
+
+  explicit OctreeGravity(const sdk::Parameters& parameters);
+
+  void bind(const sdk::GravityBindings& bindings) override;
+  void declare_fields(sdk::ParticleStore& store) override;
+  void setup(sdk::ParticleStore& store, const sdk::SceneInfo& scene) override;
+  void compute(sdk::ParticleStore& store, const sdk::StepInfo& step) override;
+  double softening_length() const override;
+  std::string approximations() const override;
+
+  const OctreeOptions& options() const { return options_; }
+  const OctreeStats& last_stats() const { return stats_; }
+  const sdk::Octree& tree() const { return tree_; }
+
+ private:
+  void compute_moments(const sdk::ParticleStore& store);
+
+  OctreeOptions options_;
+  sdk::Softening softening_;
+  std::optional<sdk::KernelTable> kernel_;
+  bool set_up_ = false;
+
+  sdk::Octree tree_;
+  std::vector<sdk::Octree::Group> groups_;
+  // Tree order copies of the particle data: m, eps, (support eps)^2, tree index.
+  std::vector<double> m_, eps_, rs2_, eps_by_particle_;
+  std::vector<std::uint32_t> ids_;
+  // Node moments (structure of arrays, node order).
+  std::vector<double> mass_, cx_, cy_, cz_, qxx_, qyy_, qzz_, qxy_, qxz_, qyz_;
+  std::vector<double> eps_max_, b_max_, r_open_, size_;
+  std::vector<WalkNode> walk_;  // the same, packed for the walk
+  OctreeStats stats_;
+};
+
+}  // namespace ejecta::plugins::gravity_octree
