@@ -132,14 +132,7 @@ void DirectGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& /*st
     } else {
       s = plummer_sum(src, t, eps * eps);
     }
-    const double g_x = G * s.ax, g_y = G * s.ay, g_z = G * s.az;
-    gravity_acceleration_.x[i] = g_x;
-    gravity_acceleration_.y[i] = g_y;
-    gravity_acceleration_.z[i] = g_z;
-    acceleration_.x[i] += g_x;  // the scheduler zeroed "acceleration" before gathering rates
-    acceleration_.y[i] += g_y;
-    acceleration_.z[i] += g_z;
-    potential_[i] = -G * s.phi;
+    gravity::store_result(s, G, static_cast<std::size_t>(i), gravity_acceleration_, acceleration_, potential_);
   }
   last_pair_count_ = n > 1 ? n * (n - 1) : 0;
 }

@@ -157,6 +157,20 @@ void OctreeGravity::compute_moments(const sdk::ParticleStore& /*store*/) {
   const double* x = t.x();
   const double* y = t.y();
   const double* z = t.z();
+  auto store = [&](std::size_t nd, double M, const double c[3], const double q[6], double em, double bm) {
+    mass_[nd] = M;
+    cx_[nd] = c[0];
+    cy_[nd] = c[1];
+    cz_[nd] = c[2];
+    qxx_[nd] = q[0];
+    qyy_[nd] = q[1];
+    qzz_[nd] = q[2];
+    qxy_[nd] = q[3];
+    qxz_[nd] = q[4];
+    qyz_[nd] = q[5];
+    eps_max_[nd] = em;
+    b_max_[nd] = bm;
+  };
 
   // Leaves from their particles: mass, centre of mass, then the quadrupole about it.
 #pragma omp parallel for schedule(dynamic, 64)
@@ -185,18 +199,7 @@ void OctreeGravity::compute_moments(const sdk::ParticleStore& /*store*/) {
       q[5] += m_[p] * 3 * dy * dz;
       bm = std::max(bm, s2);
     }
-    mass_[nd] = M;
-    cx_[nd] = c[0];
-    cy_[nd] = c[1];
-    cz_[nd] = c[2];
-    qxx_[nd] = q[0];
-    qyy_[nd] = q[1];
-    qzz_[nd] = q[2];
-    qxy_[nd] = q[3];
-    qxz_[nd] = q[4];
-    qyz_[nd] = q[5];
-    eps_max_[nd] = em;
-    b_max_[nd] = std::sqrt(bm);
+    store(nd, M, c, q, em, std::sqrt(bm));
   }
   // Every other node from its children, deepest first (children follow their parent, so a
   // reverse sweep sees them first): the parallel-axis theorem shifts each child's quadrupole to
@@ -234,18 +237,7 @@ void OctreeGravity::compute_moments(const sdk::ParticleStore& /*store*/) {
       const double d = std::max(c[k] - lo[k], hi[k] - c[k]);
       corner += d * d;
     }
-    mass_[nd] = M;
-    cx_[nd] = c[0];
-    cy_[nd] = c[1];
-    cz_[nd] = c[2];
-    qxx_[nd] = q[0];
-    qyy_[nd] = q[1];
-    qzz_[nd] = q[2];
-    qxy_[nd] = q[3];
-    qxz_[nd] = q[4];
-    qyz_[nd] = q[5];
-    eps_max_[nd] = em;
-    b_max_[nd] = std::min(bm, std::sqrt(corner));
+    store(nd, M, c, q, em, std::min(bm, std::sqrt(corner)));
   }
   // Sizes and the geometric opening radius l / theta + delta.
 #pragma omp parallel for schedule(static)
@@ -452,18 +444,8 @@ void OctreeGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& step
                    sums.data());
     pp += static_cast<std::int64_t>(count) * (src.n - 1);
     pn += static_cast<std::int64_t>(count) * nodes.n;
-    for (std::uint32_t k = 0; k < count; ++k) {
-      const std::uint32_t i = order[first + k];
-      const gravity::Sums& s = sums[k];
-      const double gx = G * s.ax, gy = G * s.ay, gz = G * s.az;
-      grav.x[i] = gx;
-      grav.y[i] = gy;
-      grav.z[i] = gz;
-      acc.x[i] += gx;  // the scheduler zeroed "acceleration" before gathering rates
-      acc.y[i] += gy;
-      acc.z[i] += gz;
-      potential[i] = -G * s.phi;
-    }
+    for (std::uint32_t k = 0; k < count; ++k)
+      gravity::store_result(sums[k], G, order[first + k], grav, acc, potential.data());
   }
   stats_.particle_interactions = pp;
   stats_.node_interactions = pn;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -76,6 +77,21 @@ TEST(GravitySolvers, SetSwitchesTheSolverInTheSameScenario) {
     for (const auto& a : manifest["approximations"]) found = found || a.get<std::string>().find(text) == 0;
     EXPECT_TRUE(found) << manifest["approximations"].dump();
   }
+}
+
+TEST(GravitySolvers, AGravityOnlySceneLoadsNoHydroAndNoEos) {
+  // "Model only what a scene requires": the quickstart (no materials) loads a gravity solver,
+  // the softening kernel, a timestep criterion and a placer, and allocates no hydro field.
+  const fs::path out = run("octree", {"--set", "run.max_steps=1"});
+  const auto manifest = nlohmann::json::parse(read_text(out / "manifest.json"));
+  std::set<std::string> kinds, fields;
+  for (const auto& c : manifest["components"]) kinds.insert(c["kind"].get<std::string>());
+  for (const auto& f : manifest["fields"]) fields.insert(f["name"].get<std::string>());
+  EXPECT_EQ(kinds, (std::set<std::string>{"gravity", "kernel", "placer", "timestep"})) << manifest["components"].dump();
+  for (const char* absent : {"density", "internal_energy", "pressure", "smoothing_length", "material"})
+    EXPECT_EQ(fields.count(absent), 0u) << absent;
+  EXPECT_EQ(fields.count("potential"), 1u);
+  EXPECT_EQ(fields.count("gravity_acceleration"), 1u);
 }
 
 TEST(GravitySolvers, OctreeOnlyKeysAreRefusedByDirect) {

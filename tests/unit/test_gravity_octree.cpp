@@ -81,36 +81,42 @@ struct Result {
   std::vector<double> phi;
 };
 
+// Binds the cubic-spline softening, declares the solver's fields and fills the store with the
+// cloud (positions optionally displaced by `shift`).
 template <class Solver>
-Result solve(const Cloud& c, Overrides overrides, Solver** keep = nullptr) {
-  overrides.push_back({"G", 1.0});
-  static std::vector<std::unique_ptr<Solver>> alive;  // for `keep`
-  auto solver = std::make_unique<Solver>(resolved<Solver>(overrides));
+void prepare(Solver& solver, sdk::ParticleStore& store, const Cloud& c, const std::vector<Vector3d>& shift = {}) {
   sdk::GravityBindings bind;
   bind.softening_kernel = ejecta::plugins::kernels::cubic_spline();
-  solver->bind(bind);
-  sdk::ParticleStore store;
+  solver.bind(bind);
   store.declare(sdk::field::position);
   store.declare(sdk::field::mass);
-  solver->declare_fields(store);
+  solver.declare_fields(store);
   store.resize(c.x.size());
   auto pos = store.vec3("position");
   for (std::size_t i = 0; i < c.x.size(); ++i) {
-    pos.set(i, c.x[i]);
+    pos.set(i, shift.empty() ? c.x[i] : Vector3d(c.x[i] + shift[i]));
     store.real("mass")[i] = c.m[i];
   }
-  solver->setup(store, sdk::SceneInfo{});
-  solver->compute(store, sdk::StepInfo{});
+  solver.setup(store, sdk::SceneInfo{});
+}
+
+Result result_of(const sdk::ParticleStore& store) {
   Result r;
-  for (std::size_t i = 0; i < c.x.size(); ++i) {
+  for (std::size_t i = 0; i < store.size(); ++i) {
     r.a.push_back(store.vec3("gravity_acceleration")[i]);
     r.phi.push_back(store.real("potential")[i]);
   }
-  if (keep) {
-    *keep = solver.get();
-    alive.push_back(std::move(solver));
-  }
   return r;
+}
+
+template <class Solver>
+Result solve(const Cloud& c, Overrides overrides) {
+  overrides.push_back({"G", 1.0});
+  Solver solver(resolved<Solver>(overrides));
+  sdk::ParticleStore store;
+  prepare(solver, store, c);
+  solver.compute(store, sdk::StepInfo{});
+  return result_of(store);
 }
 
 // rms over particles of |a - a_ref| / |a_ref|.
@@ -289,43 +295,21 @@ TEST(OctreeGravity, RelativeCriterionAndRefitStayAccurate) {
   // Relative criterion: the first compute is geometric; the second uses |a_old|.
   {
     OctreeGravity solver(resolved<OctreeGravity>(with(kSoft, {{"G", 1.0}, {"criterion", std::string("relative")}})));
-    sdk::GravityBindings bind;
-    bind.softening_kernel = ejecta::plugins::kernels::cubic_spline();
-    solver.bind(bind);
     sdk::ParticleStore store;
-    store.declare(sdk::field::position);
-    store.declare(sdk::field::mass);
-    solver.declare_fields(store);
-    store.resize(c.x.size());
-    for (std::size_t i = 0; i < c.x.size(); ++i) {
-      store.vec3("position").set(i, c.x[i]);
-      store.real("mass")[i] = c.m[i];
-    }
-    solver.setup(store, {});
+    prepare(solver, store, c);
     solver.compute(store, {});
     solver.compute(store, {});
-    Result r;
-    for (std::size_t i = 0; i < c.x.size(); ++i) r.a.push_back(store.vec3("gravity_acceleration")[i]);
-    EXPECT_LT(rms_relative_error(r, ref), 2e-3);
+    EXPECT_LT(rms_relative_error(result_of(store), ref), 2e-3);
   }
   // Refit: build on shifted positions, move them back, refit: the same accuracy as a rebuild.
   {
     OctreeGravity solver(resolved<OctreeGravity>(with(kSoft, {{"G", 1.0}, {"rebuild_every", std::int64_t{10}}})));
-    sdk::GravityBindings bind;
-    bind.softening_kernel = ejecta::plugins::kernels::cubic_spline();
-    solver.bind(bind);
     sdk::ParticleStore store;
-    store.declare(sdk::field::position);
-    store.declare(sdk::field::mass);
-    solver.declare_fields(store);
-    store.resize(c.x.size());
     std::mt19937_64 rng(1);
     std::normal_distribution<double> jitter(0.0, 0.02);
-    for (std::size_t i = 0; i < c.x.size(); ++i) {
-      store.vec3("position").set(i, c.x[i] + Vector3d(jitter(rng), jitter(rng), jitter(rng)));
-      store.real("mass")[i] = c.m[i];
-    }
-    solver.setup(store, {});
+    std::vector<Vector3d> shift;
+    for (std::size_t i = 0; i < c.x.size(); ++i) shift.emplace_back(jitter(rng), jitter(rng), jitter(rng));
+    prepare(solver, store, c, shift);
     solver.compute(store, {});
     EXPECT_TRUE(solver.last_stats().rebuilt);
     for (std::size_t i = 0; i < c.x.size(); ++i) store.vec3("position").set(i, c.x[i]);
@@ -333,9 +317,7 @@ TEST(OctreeGravity, RelativeCriterionAndRefitStayAccurate) {
     next.step = 1;  // not a multiple of rebuild_every: a refit
     solver.compute(store, next);
     EXPECT_FALSE(solver.last_stats().rebuilt);
-    Result r;
-    for (std::size_t i = 0; i < c.x.size(); ++i) r.a.push_back(store.vec3("gravity_acceleration")[i]);
-    EXPECT_LT(rms_relative_error(r, ref), 1e-3);
+    EXPECT_LT(rms_relative_error(result_of(store), ref), 1e-3);
   }
 }
 

@@ -21,6 +21,7 @@
 #include <cstdint>
 
 #include "ejecta/sdk/kernel.hpp"
+#include "ejecta/sdk/particles.hpp"
 
 namespace ejecta::sdk::gravity {
 
@@ -290,6 +291,20 @@ inline __attribute__((always_inline)) void accumulate_multipoles(const Multipole
   }
 #undef EJECTA_MULTIPOLE_TERM
   acc.add_to(s);
+}
+
+// Writes one target's result: G * sums to `gravity` and added to `total` (the scheduler zeroed
+// it before the rates were gathered), -G * phi to `potential`.
+inline void store_result(const Sums& s, double G, std::size_t i, const Vec3Span& gravity,
+                         const Vec3Span& total, double* potential) {
+  const double gx = G * s.ax, gy = G * s.ay, gz = G * s.az;
+  gravity.x[i] = gx;
+  gravity.y[i] = gy;
+  gravity.z[i] = gz;
+  total.x[i] += gx;
+  total.y[i] += gy;
+  total.z[i] += gz;
+  potential[i] = -G * s.phi;
 }
 
 // Calls f(std::integral_constant<int, P>) for the kernel's width (4, 6, 9 or 12), so that a
