@@ -16,6 +16,7 @@
 #include "ejecta/core/radial_profile.hpp"
 #include "ejecta/core/verification/run_output.hpp"
 #include "test_support.hpp"
+#include "verify_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace ejecta::test;
@@ -42,23 +43,7 @@ double run_evrard(const fs::path& out, const std::vector<std::string>& sets) {
 }
 
 nlohmann::json verify_evrard(const fs::path& out, const std::vector<std::string>& extra = {}, int expected_exit = 0) {
-  std::vector<std::string> args{"verify", "evrard", out.string(), "--json"};
-  args.insert(args.end(), extra.begin(), extra.end());
-  const CommandResult check = run_cli(args);
-  EXPECT_EQ(check.exit_code, expected_exit) << check.out << check.err;
-  const auto start = check.out.find('{');
-  if (start == std::string::npos) {
-    ADD_FAILURE() << "no JSON from ejecta verify: " << check.out << check.err;
-    return {};
-  }
-  return nlohmann::json::parse(check.out.substr(start));
-}
-
-double metric(const nlohmann::json& j, const std::string& name) {
-  for (const auto& m : j.at("metrics"))
-    if (m.at("name") == name) return m.at("value").get<double>();
-  ADD_FAILURE() << "no metric " << name << " in " << j.dump();
-  return 0;
+  return verify_json("evrard", out, expected_exit, extra);
 }
 
 // The largest |F(r) - M(<r)/M| over the particles' radii (F: the fraction within r).

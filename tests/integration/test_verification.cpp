@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "test_support.hpp"
+#include "verify_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace ejecta::test;
@@ -25,22 +26,9 @@ nlohmann::json run_and_verify(const std::string& scenario, const std::string& pr
   for (const auto& s : sets) args.insert(args.end(), {"--set", s});
   const CommandResult run = run_cli(args);
   EXPECT_EQ(run.exit_code, 0) << run.err;
-  const CommandResult check = run_cli({"verify", problem, out.string(), "--json"});
-  if (expected_exit >= 0) EXPECT_EQ(check.exit_code, expected_exit) << check.out << check.err;
-  const auto start = check.out.find('{');
-  if (start == std::string::npos) {
-    ADD_FAILURE() << "no JSON from ejecta verify: " << check.out << check.err;
-    return {};
-  }
-  return nlohmann::json::parse(check.out.substr(start));
+  return verify_json(problem, out, expected_exit);
 }
 
-double metric(const nlohmann::json& j, const std::string& name) {
-  for (const auto& m : j.at("metrics"))
-    if (m.at("name") == name) return m.at("value").get<double>();
-  ADD_FAILURE() << "no metric " << name << " in " << j.dump();
-  return 0;
-}
 
 // Sod at n particles per unit length on the left; the cross-section scales with the spacing
 // (16 left spacings) so that the kernels always fit the periodic box.
