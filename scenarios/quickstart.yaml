@@ -15,7 +15,9 @@ bodies:
     placer: grid
     nodes_across: 20            # about 4,200 nodes
 physics:
-  gravity: {solver: direct, softening_factor: 0.5}
+  # Barnes-Hut tree (theta = 0.5, quadrupoles; rms force error ~5e-4), cubic-spline softening
+  # with eps = half the node spacing. --set physics.gravity.solver=direct runs the exact sum.
+  gravity: {solver: octree, softening_factor: 0.5}
 timestep:
   acceleration: {fraction: 0.05}
 run:

@@ -96,7 +96,7 @@ TEST(GravitySolvers, AGravityOnlySceneLoadsNoHydroAndNoEos) {
 
 TEST(GravitySolvers, OctreeOnlyKeysAreRefusedByDirect) {
   const auto r = run_cli({"check", source_path("scenarios/quickstart.yaml").string(), "--set",
-                          "physics.gravity.theta=0.7"});
+                          "physics.gravity.solver=direct", "--set", "physics.gravity.theta=0.7"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("unknown key 'theta' in physics.gravity"), std::string::npos) << r.err;
   const auto ok = run_cli({"check", source_path("scenarios/quickstart.yaml").string(), "--set",

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "ejecta/sdk/kernel.hpp"
 #include "ejecta/sdk/particles.hpp"
@@ -126,16 +127,20 @@ inline __attribute__((always_inline)) void accumulate_softened(const KernelTable
   const std::int64_t full = begin + (end - begin) / lanes * lanes;
   for (std::int64_t b = begin; b < full; b += block) {
     const std::int64_t be = std::min(b + block, full);
-    alignas(64) double near[lanes] = {};
+    // Per lane, the smallest r^2 - limit seen: a block holds a near pair when one is < 0 (with a
+    // uniform eps the limit is a constant and r^2 alone is tracked: one operation per pair).
+    alignas(64) double closest[lanes];
+    for (int l = 0; l < lanes; ++l) closest[l] = std::numeric_limits<double>::infinity();
     for (std::int64_t c = b; c < be; c += lanes) {
-#pragma omp simd aligned(near : 64)
+#pragma omp simd aligned(closest : 64)
       for (int l = 0; l < lanes; ++l) {
         const std::int64_t j = c + l;
         const double dx = x[j] - xi;
         const double dy = y[j] - yi;
         const double dz = z[j] - zi;
         const double r2 = dx * dx + dy * dy + dz * dz;
-        const bool far = r2 >= (Uniform ? rs2_i : std::max(rs2[j], rs2_i));
+        const double gap = Uniform ? r2 : r2 - std::max(rs2[j], rs2_i);
+        const bool far = Uniform ? r2 >= rs2_i : gap >= 0.0;
         // Near pairs weigh nothing here (r = 0 gives inf, which the select drops).
         const double inv_r = far ? 1.0 / std::sqrt(r2) : 0.0;
         const double mr = m[j] * inv_r;
@@ -144,12 +149,12 @@ inline __attribute__((always_inline)) void accumulate_softened(const KernelTable
         acc.ay[l] += mr3 * dy;
         acc.az[l] += mr3 * dz;
         acc.phi[l] += mr;
-        near[l] += far ? 0.0 : 1.0;
+        closest[l] = std::min(closest[l], gap);
       }
     }
-    double any = 0.0;
-    for (int l = 0; l < lanes; ++l) any += near[l];
-    if (any != 0.0) near_pass(b, be);
+    double least = closest[0];
+    for (int l = 1; l < lanes; ++l) least = std::min(least, closest[l]);
+    if (least < (Uniform ? rs2_i : 0.0)) near_pass(b, be);
   }
   const std::int64_t b = full;
   // The tail (< lanes sources), scalar, into lane 0.
