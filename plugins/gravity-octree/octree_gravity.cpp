@@ -148,11 +148,11 @@ std::string OctreeGravity::approximations() const {
   return text + "; " + softening_.describe(kernel_);
 }
 
-void OctreeGravity::compute_moments(const sdk::ParticleStore& /*store*/) {
+void OctreeGravity::compute_moments() {
   const sdk::Octree& t = tree_;
   const std::size_t nn = t.nodes();
   for (auto* v : {&mass_, &cx_, &cy_, &cz_, &qxx_, &qyy_, &qzz_, &qxy_, &qxz_, &qyz_, &eps_max_,
-                  &b_max_, &r_open_, &size_})
+                  &b_max_})
     v->assign(nn, 0.0);
   const double* x = t.x();
   const double* y = t.y();
@@ -239,17 +239,6 @@ void OctreeGravity::compute_moments(const sdk::ParticleStore& /*store*/) {
     }
     store(nd, M, c, q, em, std::min(bm, std::sqrt(corner)));
   }
-  // Sizes and the geometric opening radius l / theta + delta.
-#pragma omp parallel for schedule(static)
-  for (std::size_t nd = 0; nd < nn; ++nd) {
-    const double* lo = t.box_lo(nd);
-    const double* hi = t.box_hi(nd);
-    const double* cc = t.cell_centre(nd);
-    const double l = std::max({t.cell_side(nd), hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
-    const double dx = cx_[nd] - cc[0], dy = cy_[nd] - cc[1], dz = cz_[nd] - cc[2];
-    size_[nd] = l;
-    r_open_[nd] = l / options_.theta + std::sqrt(dx * dx + dy * dy + dz * dz);
-  }
 }
 
 void OctreeGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& step) {
@@ -292,7 +281,7 @@ void OctreeGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& step
     rs2_[k] = (support * eps_[k]) * (support * eps_[k]);
     ids_[k] = static_cast<std::uint32_t>(k);
   }
-  compute_moments(store);
+  compute_moments();
 
   // The relative criterion needs last step's |a|; on the first step (all zero) it falls back to
   // the geometric one. Read from the store, so a restart from a checkpoint continues exactly.
@@ -307,22 +296,30 @@ void OctreeGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& step
   const std::size_t nn = tree_.nodes();
   const std::int64_t ngroups = static_cast<std::int64_t>(groups_.size());
 
-  // Packed node data for the walk.
+  // Packed node data for the walk, with the node's size l = max(cell side, box extent) (the box
+  // outgrows the cell when particles drift between rebuilds) and the geometric opening radius
+  // l / theta + delta, delta = |com - cell centre|.
   walk_.resize(nn);
 #pragma omp parallel for schedule(static)
   for (std::size_t nd = 0; nd < nn; ++nd) {
     WalkNode& w = walk_[nd];
+    const double* lo = tree_.box_lo(nd);
+    const double* hi = tree_.box_hi(nd);
+    const double* cc = tree_.cell_centre(nd);
     for (int k = 0; k < 3; ++k) {
-      w.lo[k] = tree_.box_lo(nd)[k];
-      w.hi[k] = tree_.box_hi(nd)[k];
+      w.lo[k] = lo[k];
+      w.hi[k] = hi[k];
     }
     w.com[0] = cx_[nd];
     w.com[1] = cy_[nd];
     w.com[2] = cz_[nd];
-    w.r_open2 = r_open_[nd] * r_open_[nd];
+    const double l = std::max({tree_.cell_side(nd), hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+    const double dx = cx_[nd] - cc[0], dy = cy_[nd] - cc[1], dz = cz_[nd] - cc[2];
+    const double r_open = l / options_.theta + std::sqrt(dx * dx + dy * dy + dz * dz);
+    w.r_open2 = r_open * r_open;
     w.b_max2 = b_max_[nd] * b_max_[nd];
     w.soft = support * eps_max_[nd];
-    w.mass_l2 = mass_[nd] * size_[nd] * size_[nd];
+    w.mass_l2 = mass_[nd] * l * l;
     w.next = tree_.next(nd);
   }
   const WalkNode* walk = walk_.data();

@@ -83,7 +83,8 @@ class OctreeGravity final : public sdk::Gravity {
   const sdk::Octree& tree() const { return tree_; }
 
  private:
-  void compute_moments(const sdk::ParticleStore& store);
+  // Mass, centre of mass, quadrupole, largest eps and b_max of every node, bottom-up.
+  void compute_moments();
 
   OctreeOptions options_;
   sdk::Softening softening_;
@@ -97,8 +98,8 @@ class OctreeGravity final : public sdk::Gravity {
   std::vector<std::uint32_t> ids_;
   // Node moments (structure of arrays, node order).
   std::vector<double> mass_, cx_, cy_, cz_, qxx_, qyy_, qzz_, qxy_, qxz_, qyz_;
-  std::vector<double> eps_max_, b_max_, r_open_, size_;
-  std::vector<WalkNode> walk_;  // the same, packed for the walk
+  std::vector<double> eps_max_, b_max_;
+  std::vector<WalkNode> walk_;  // what the walk reads of each node, packed
   OctreeStats stats_;
 };
 
