@@ -1,28 +1,43 @@
-# Quickstart: the cold collapse of a uniform, self-gravitating sphere (gravity only).
-#
-# A sphere of 1000 km radius and 1000 kg/m^3 starts at rest and falls in on itself. For a
-# pressureless uniform sphere every shell reaches the centre at the free-fall time
-# t_ff = sqrt(3 pi / (32 G rho)) = 2101 s; we stop at 0.8 t_ff, when the radius has shrunk to
-# about 0.53 of its start. Total energy must stay within 1e-3 of the initial potential energy
-# (tests/integration/test_quickstart.cpp checks it). Run it with
+# Quickstart: a small impact. A 150 km ice impactor hits a 500 km radius ice moon head-on at
+# 3 km/s (a Tethys-sized target; Benz & Asphaug 1999 Tillotson ice, cold). Both bodies start in
+# exact hydrostatic equilibrium on hexagonal close packings; the impactor's node count is chosen
+# to match the target's node mass; it starts touching the target, 3 degrees off the axis, and
+# the run is in the centre-of-momentum frame. About 3,000 nodes, under a minute on 2 cores:
 #   ejecta run scenarios/quickstart.yaml
-# and look at output/quickstart/ (snapshots, diagnostics.csv, manifest.json, resolved.yaml).
+# then look at output/quickstart/ (snapshots for ParaView/yt/h5py, diagnostics.csv,
+# manifest.json, resolved.yaml, run.log). tests/integration/test_quickstart.cpp checks that it
+# conserves energy and momentum. The seed's own set-up, at its resolution by a parameter:
+# scenarios/impact-ice-1000km.yaml.
 schema_version: 1
+materials:
+  ice: {eos: tillotson, preset: ice}
 bodies:
-  sphere:
-    radius: 1000 km
-    density: 1000 kg/m^3        # no material: a gravity-only body
-    placer: grid
-    nodes_across: 20            # about 4,200 nodes
+  target:
+    material: ice
+    radius: 500 km
+    placer: hcp
+    nodes_across: 16
+    hydrostatic: exact
+    internal_energy_profile: cold
+  impactor:
+    material: ice
+    radius: 150 km
+    placer: hcp               # node count matched to the target's node mass
+    hydrostatic: exact
+    internal_energy_profile: cold
+impact:
+  target: target
+  impactor: impactor
+  speed: 3 km/s
 physics:
-  # Barnes-Hut tree (theta = 0.5, quadrupoles; rms force error ~5e-4), cubic-spline softening
-  # with eps = half the node spacing. --set physics.gravity.solver=direct runs the exact sum.
-  gravity: {solver: octree, softening_factor: 0.5}
+  # Barnes-Hut tree (theta = 0.5, quadrupoles), softened with the SPH kernel; SPH with the
+  # continuity density (the seed's choice) and Monaghan viscosity.
+  gravity: {solver: octree}
+  hydro: {solver: sph}
 timestep:
-  acceleration: {fraction: 0.05}
+  courant: {factor: 0.3}
+  acceleration: {fraction: 0.25}
 run:
-  end_time: 0.8 t_ff
-  max_steps: 100000
-  checkpoint_every: 0
+  end_time: 0.5 t_grav
 output:
-  snapshot_every: 0.2 t_ff
+  snapshot_every: 0.1 t_grav

@@ -16,6 +16,7 @@ std::string_view profile_name(ProfileKind k) {
     case ProfileKind::uniform: return "uniform";
     case ProfileKind::power_law: return "power-law";
     case ProfileKind::plummer: return "plummer";
+    case ProfileKind::tabulated: return "tabulated";
   }
   return "uniform";
 }
@@ -47,6 +48,42 @@ DensityProfile::DensityProfile(ProfileKind kind, double radius, double mean_dens
   }
 }
 
+DensityProfile DensityProfile::tabulated(std::vector<double> radius, std::vector<double> density,
+                                         std::vector<double> enclosed_mass) {
+  const std::size_t n = radius.size();
+  if (n < 2 || density.size() != n || enclosed_mass.size() != n)
+    throw sdk::InputError("density profile: a table needs at least two radii, with a density and an enclosed mass at each");
+  if (radius[0] != 0.0)
+    throw sdk::InputError("density profile: a table starts at r = 0, got " + format_real(radius[0]) + " m");
+  for (std::size_t i = 1; i < n; ++i)
+    if (!(radius[i] > radius[i - 1]) || !(enclosed_mass[i] >= enclosed_mass[i - 1]))
+      throw sdk::InputError("density profile: radii must ascend and the enclosed mass must not decrease (at r = " +
+                            format_real(radius[i]) + " m)");
+  for (double rho : density)
+    if (!(rho >= 0.0) || !std::isfinite(rho))
+      throw sdk::InputError("density profile: a tabulated density must be finite and >= 0, got " + format_real(rho));
+  const double R = radius.back(), M = enclosed_mass.back();
+  DensityProfile p(ProfileKind::uniform, R, M / (4.0 / 3.0 * sdk::constants::pi * R * R * R));
+  p.kind_ = ProfileKind::tabulated;
+  auto t = std::make_shared<Table>();
+  t->r = std::move(radius);
+  t->rho = std::move(density);
+  t->m = std::move(enclosed_mass);
+  for (double& m : t->m) m /= M;
+  t->m.back() = 1.0;
+  p.table_ = std::move(t);
+  return p;
+}
+
+double DensityProfile::interpolate(const std::vector<double>& column, double r) const {
+  const auto& rs = table_->r;
+  r = std::clamp(r, 0.0, radius_);
+  const auto k = static_cast<std::size_t>(std::upper_bound(rs.begin(), rs.end(), r) - rs.begin());
+  if (k >= rs.size()) return column.back();
+  const double w = (r - rs[k - 1]) / (rs[k] - rs[k - 1]);
+  return column[k - 1] + w * (column[k] - column[k - 1]);
+}
+
 double DensityProfile::mass() const {
   return mean_density_ * 4.0 / 3.0 * sdk::constants::pi * radius_ * radius_ * radius_;
 }
@@ -64,6 +101,7 @@ double DensityProfile::density(double r) const {
       // rho_bar a^2 (R^2 + a^2)^(3/2) / (r^2 + a^2)^(5/2), written to avoid overflow
       return mean_density_ * (a2 / small) * std::pow(big / small, 1.5);
     }
+    case ProfileKind::tabulated: return interpolate(table_->rho, r);
   }
   return mean_density_;
 }
@@ -78,6 +116,7 @@ double DensityProfile::enclosed_mass_fraction(double r) const {
       const double s = rr / (rr + a2), S = radius_ * radius_ / (radius_ * radius_ + a2);
       return std::min(1.0, std::pow(s / S, 1.5));
     }
+    case ProfileKind::tabulated: return interpolate(table_->m, r);
   }
   return x * x * x;
 }
@@ -95,6 +134,15 @@ double DensityProfile::radius_at_mass_fraction(double q) const {
       // 1 - s = (1 - S q^(2/3)); at q = 1 it is a^2/(R^2 + a^2), exactly representable enough
       return std::min(radius_, scale_radius_ * std::sqrt(s / (1.0 - s)));
     }
+    case ProfileKind::tabulated: {
+      // The first table point with M(<r)/M >= q, then linear between it and the one before.
+      const auto& m = table_->m;
+      const auto k = static_cast<std::size_t>(std::lower_bound(m.begin(), m.end(), q) - m.begin());
+      if (k == 0) return 0.0;
+      if (k >= m.size()) return radius_;
+      const double w = (q - m[k - 1]) / (m[k] - m[k - 1]);
+      return table_->r[k - 1] + w * (table_->r[k] - table_->r[k - 1]);
+    }
   }
   return radius_ * std::cbrt(q);
 }
@@ -109,6 +157,7 @@ double DensityProfile::remap(double r0) const {
       const double s = radius_ * radius_ / (radius_ * radius_ + a2) * x * x;
       return std::min(radius_, scale_radius_ * std::sqrt(s / (1.0 - s)));
     }
+    case ProfileKind::tabulated: return radius_at_mass_fraction(x * x * x);
   }
   return x * radius_;
 }

@@ -418,7 +418,7 @@ Scenario load_scenario_text(const std::string& text, const std::string& display_
   YAML::Node out(YAML::NodeType::Map);
 
   // Top level: the core keys plus the sections.
-  const std::vector<std::string> sections{"domain", "materials", "bodies", "physics", "timestep", "run", "output", "analysis"};
+  const std::vector<std::string> sections{"domain", "materials", "bodies", "impact", "physics", "timestep", "run", "output", "analysis"};
   {
     YAML::Node top_out(YAML::NodeType::Map);
     auto p = resolve_map(c, root, "", {{"(top level)", &section("(top level)").schema}}, sections, top_out);
@@ -512,9 +512,18 @@ Scenario load_scenario_text(const std::string& text, const std::string& display_
     else if (!bodies.IsMap())
       c.error(bodies, "bodies", "bodies: expected a map of body names to their settings");
     const auto& body_schema = section("bodies.NAME").schema;
+    // The impactor of an impact block may leave its resolution to the node-mass match.
+    const YAML::Node impact = root["impact"];
+    const std::string impactor_name =
+        impact.IsMap() && impact["impactor"].IsScalar() ? impact["impactor"].Scalar() : std::string{};
+    const YAML::Node phys = root["physics"];
+    const bool hydro_scene = phys.IsMap() && phys["hydro"].IsDefined() && !phys["hydro"].IsNull();
+    const bool gravity_scene = phys.IsMap() && phys["gravity"].IsDefined() && !phys["gravity"].IsNull();
     for (const auto& name : map_keys(bodies)) {
       const std::string path = "bodies." + name;
       const YAML::Node b = bodies[name];
+      // Given in the file (even with a bad value, already reported), not only defaulted.
+      auto in_file = [&](const char* key) { return b.IsMap() && b[key].IsDefined() && !b[key].IsNull(); };
       YAML::Node b_out(YAML::NodeType::Map);
       std::vector<SchemaPart> parts{{"bodies.NAME", &body_schema}};
       const YAML::Node placer = b.IsMap() ? b["placer"] : YAML::Node();
@@ -576,10 +585,22 @@ Scenario load_scenario_text(const std::string& text, const std::string& display_
       body.position = p[0].vec3("position");
       body.velocity = p[0].vec3("velocity");
       body.internal_energy = p[0].real("internal_energy");
+      body.cold = p[0].string("internal_energy_profile") == "cold";
+      if (body.cold && in_file("internal_energy") && body.internal_energy != 0.0)
+        c.error(b["internal_energy"], path + ".internal_energy",
+                path + ".internal_energy: `internal_energy_profile: cold` starts every node at u = 0; remove "
+                       "internal_energy or use internal_energy_profile: constant");
+      if (body.cold) body.internal_energy = 0.0;
+      body.relax = p[0].real("relax");
+      body.relax_damping = p[0].real("relax_damping");
+      body.relax_sound_clock = p[0].string("relax_clock") == "sound-crossing";
+      if (body.relax > 0 && body.relax_sound_clock && !p[0].has("material"))
+        c.error(b["relax_clock"], path + ".relax_clock",
+                path + ".relax_clock: a sound-crossing time needs the body's material (its sound speed); use relax_clock: gravity");
+      if (body.relax > 0 && !gravity_scene && !hydro_scene)
+        c.error(b["relax"], path + ".relax", path + ".relax: nothing moves a body without physics.gravity or physics.hydro; set relax: 0");
       body.blast_energy = p[0].real("blast_energy");
       body.blast_radius = p[0].has("blast_radius") ? p[0].real("blast_radius") : 0.0;
-      const YAML::Node phys = root["physics"];
-      const bool hydro_scene = phys.IsMap() && phys["hydro"].IsDefined() && !phys["hydro"].IsNull();
       if (b.IsMap() && hydro_scene && !p[0].has("material"))
         c.error(b, path, path + ": a scene with physics.hydro needs a 'material' for every body (its equation of state)");
       if (b.IsMap() && !hydro_scene && body.blast_energy > 0)
@@ -590,9 +611,11 @@ Scenario load_scenario_text(const std::string& text, const std::string& display_
       if (b.IsMap()) {
         const bool across = b["nodes_across"].IsDefined() && !b["nodes_across"].IsNull(),
                    count = b["count"].IsDefined() && !b["count"].IsNull();
-        if (across == count)
-          c.error(b, path, path + ": give exactly one of 'nodes_across' and 'count' (" +
-                               (across ? "both are set" : "neither is set") + ")");
+        if (across && count)
+          c.error(b, path, path + ": give exactly one of 'nodes_across' and 'count' (both are set)");
+        else if (!across && !count && name != impactor_name)
+          c.error(b, path, path + ": give exactly one of 'nodes_across' and 'count' (neither is set" +
+                               (impactor_name.empty() ? std::string{} : "; only the impact's impactor may leave it to the node-mass match") + ")");
       }
       if (pe) body.placer = {"placer", pe->info.name, p[1]};
       if (p[0].has("material")) {
@@ -607,7 +630,43 @@ Scenario load_scenario_text(const std::string& text, const std::string& display_
           c.error(b["material"], path + ".material", msg);
         }
       }
-      if (p[0].has("density")) {
+      body.hydrostatic = parse_hydrostatic(p[0].string("hydrostatic"));
+      if (body.hydrostatic != HydrostaticMethod::none && b.IsMap()) {
+        const std::string hpath = path + ".hydrostatic";
+        const YAML::Node at = b["hydrostatic"];
+        const MaterialSpec* mat = body.material >= 0 ? &s.materials[body.material] : nullptr;
+        if (body.shape != sdk::BodyShape::sphere)
+          c.error(at, hpath, hpath + ": only a sphere can be hydrostatic (this body is a box)");
+        else if (in_file("density"))
+          c.error(b["density"], path + ".density", path + ".density: a hydrostatic body's density follows from its "
+                                                          "equation of state; remove `density` (or set hydrostatic: none)");
+        else if (in_file("profile") && body.profile != ProfileKind::uniform)
+          c.error(b["profile"], path + ".profile", path + ".profile: give either `profile` or `hydrostatic`, not both "
+                                                          "(the hydrostatic structure is the profile)");
+        else if (!p[0].has("material"))
+          c.error(at, hpath, hpath + ": hydrostatic equilibrium needs the body's material (its equation of state)");
+        else if (!gravity_scene)
+          c.error(at, hpath, hpath + ": hydrostatic equilibrium balances self-gravity; add physics.gravity or set hydrostatic: none");
+        else if (mat && mat->eos_instance) {
+          HydrostaticRequest req;
+          req.radius = body.radius;
+          req.eos = mat->eos_instance.get();
+          req.internal_energy = body.internal_energy;
+          req.method = body.hydrostatic;
+          try {
+            auto st = std::make_shared<const HydrostaticProfile>(hydrostatic_profile(req));
+            body.table = std::make_shared<const DensityProfile>(DensityProfile::tabulated(st->r, st->density, st->enclosed_mass));
+            body.structure = std::move(st);
+            body.profile = ProfileKind::tabulated;
+            body.density = body.table->mean_density();
+          } catch (const std::runtime_error& err) {
+            c.error(at, hpath, hpath + ": " + err.what());
+          }
+        }
+      }
+      if (body.hydrostatic != HydrostaticMethod::none) {
+        // The density is the structure's (resolved.yaml leaves it out, so that it loads back).
+      } else if (p[0].has("density")) {
         body.density = p[0].real("density");
       } else if (body.material >= 0 && s.materials[body.material].eos_instance) {
         body.density = s.materials[body.material].eos_instance->reference_density();
@@ -619,6 +678,81 @@ Scenario load_scenario_text(const std::string& text, const std::string& display_
       s.bodies.push_back(std::move(body));
     }
     out["bodies"] = bodies_out;
+  }
+
+  // Impact: places the impactor touching the target and moves the system to its frame.
+  if (const YAML::Node im = root["impact"]; im.IsDefined() && !im.IsNull()) {
+    YAML::Node im_out(YAML::NodeType::Map);
+    const std::size_t before = c.problems.size();
+    auto p = resolve_map(c, im, "impact", {{"impact", &section("impact").schema}}, {}, im_out)[0];
+    ImpactSpec spec;
+    spec.where = c.where(im, "impact");
+    const YAML::Node bodies = root["bodies"];
+    std::vector<std::string> names;
+    for (const auto& b : s.bodies) names.push_back(b.name);
+    auto body_index = [&](const char* key) {
+      if (!p.has(key)) return -1;
+      const std::string name = p.string(key);
+      for (std::size_t i = 0; i < s.bodies.size(); ++i)
+        if (s.bodies[i].name == name) return static_cast<int>(i);
+      c.error(im[key], std::string("impact.") + key,
+              std::string("impact.") + key + ": " + unknown_name("body", name, names, "the scenario defines no bodies"));
+      return -1;
+    };
+    spec.target = body_index("target");
+    spec.impactor = body_index("impactor");
+    if (spec.target >= 0 && spec.target == spec.impactor)
+      c.error(im["impactor"], "impact.impactor", "impact.impactor: the impactor must be another body than the target");
+    for (const int i : {spec.target, spec.impactor}) {
+      if (i < 0) continue;
+      const BodySpec& b = s.bodies[i];
+      const YAML::Node bn = bodies[b.name];
+      for (const char* key : {"position", "velocity"})
+        if (bn.IsMap() && bn[key].IsDefined() && !bn[key].IsNull())
+          c.error(bn[key], "bodies." + b.name + "." + key,
+                  "bodies." + b.name + "." + key + ": set by the impact block (impact.target and impact.impactor are "
+                  "placed from speed and angle); remove it");
+      if (b.shape != sdk::BodyShape::sphere)
+        c.error(im[i == spec.target ? "target" : "impactor"], "impact", "impact: bodies." + b.name + " is a box; an impact places spheres");
+    }
+    if (spec.impactor >= 0)
+      spec.match_node_mass = s.bodies[spec.impactor].count == 0 && s.bodies[spec.impactor].nodes_across == 0;
+    spec.speed = p.has("speed") ? p.real("speed") : 0.0;
+    spec.angle = p.real("angle");
+    spec.offset_angle = p.real("offset_angle");
+    spec.separation = p.real("separation");
+    spec.node_mass_ratio_limit = p.real("node_mass_ratio_limit");
+    spec.centre_of_momentum = p.string("frame") == "centre-of-momentum";
+    if (c.problems.size() == before && spec.target >= 0 && spec.impactor >= 0) {
+      // The line of centres at contact: angle `angle` from the approach direction (+x, the
+      // impactor moving along -x) in the x-y plane, tilted out of it by `offset_angle`, so the
+      // impact parameter is d sin(angle) for a zero offset.
+      BodySpec& t = s.bodies[spec.target];
+      BodySpec& m = s.bodies[spec.impactor];
+      const double d = t.radius + m.radius + spec.separation;
+      const double a = spec.angle, o = spec.offset_angle;
+      spec.direction = Eigen::Vector3d(std::cos(a) * std::cos(o), std::sin(a) * std::cos(o), std::sin(o));
+      t.position.setZero();
+      t.velocity.setZero();
+      m.position = d * spec.direction;
+      m.velocity = Eigen::Vector3d(-spec.speed, 0.0, 0.0);
+      if (spec.centre_of_momentum) {
+        double mass = 0;
+        Eigen::Vector3d com = Eigen::Vector3d::Zero(), p_tot = Eigen::Vector3d::Zero();
+        for (const auto& b : s.bodies) {
+          mass += b.mass();
+          com += b.mass() * b.position;
+          p_tot += b.mass() * b.velocity;
+        }
+        if (mass > 0)
+          for (auto& b : s.bodies) {
+            b.position -= com / mass;
+            b.velocity -= p_tot / mass;
+          }
+      }
+      s.impact = spec;
+    }
+    out["impact"] = im_out;
   }
 
   // Scene units from the most massive body: t_grav = (G rho)^-1/2 (seed A1), and the free-fall

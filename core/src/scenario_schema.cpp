@@ -15,7 +15,7 @@ const std::vector<CoreSection>& core_sections() {
       p.integer("schema_version", "Version of the scenario format; this ejecta reads 1").required().range(1, 1);
       p.string_list("plugin_paths", "Extra folders to search for plugin libraries (relative to the scenario file); searched first")
           .def(std::vector<std::string>{});
-      s.push_back({"(top level)", "Sections: schema_version, plugin_paths, domain, materials, bodies, physics, timestep, run, output, analysis.", p});
+      s.push_back({"(top level)", "Sections: schema_version, plugin_paths, domain, materials, bodies, impact, physics, timestep, run, output, analysis.", p});
     }
     {
       ParameterSchema p;
@@ -53,7 +53,45 @@ const std::vector<CoreSection>& core_sections() {
              "shared by mass (a point explosion: the Sedov-Taylor problem)").def(0.0).min(0.0);
       p.real("blast_radius", dim::length, "Radius of the region that receives `blast_energy`; unset: the one node nearest the centre").positive();
       p.integer("seed", "Seed for placers that draw random numbers").def(std::int64_t{0}).min(0);
+      p.choice("hydrostatic", {"none", "first-order", "exact"},
+               "Start a sphere in hydrostatic equilibrium through its material's EOS: none (uniform density), "
+               "first-order (the seed's A3 pressure p(r) = 2 pi/3 G rho_bar^2 (R^2 - r^2) inverted through the EOS) or "
+               "exact (dP/dr = -G m(r) rho / r^2 integrated with the EOS, shooting on the mass). The mass then follows "
+               "from the EOS: no `density` or `profile`. Nodes are moved radially to the profile")
+          .def(std::string{"none"});
+      p.choice("internal_energy_profile", {"constant", "cold"},
+               "Initial specific internal energy: constant (every node at `internal_energy`) or cold (u = 0, "
+               "no `internal_energy`); a hydrostatic profile is built at that u")
+          .def(std::string{"constant"});
+      p.real("relax", dim::none, "Settle the body alone before the run, for this many of its own clock times "
+             "(`relax_clock`), its velocities damped; 0: no settling. The settling run is written to "
+             "<output>/relax/NAME").def(0.0).min(0.0);
+      p.choice("relax_clock", {"gravity", "sound-crossing"},
+               "Clock of `relax` and `relax_damping`: the body's gravity time (G rho_bar)^-1/2 or its sound-crossing "
+               "time 2R / c_s (c_s at the mean density)").def(std::string{"gravity"});
+      p.real("relax_damping", dim::none, "Damping time of the settling, in clock times: dv/dt = -v / tau")
+          .def(0.25).positive();
       s.push_back({"bodies.NAME", "One entry per body; the placer's own parameters sit beside these keys.", p});
+    }
+    {
+      ParameterSchema p;
+      p.string("target", "The body that is hit (a key of `bodies`; it stays at the origin before the frame shift)").required();
+      p.string("impactor", "The body that hits it (a key of `bodies`); with neither `nodes_across` nor `count` its "
+               "node count is chosen to match the target's node mass").required();
+      p.real("speed", dim::speed, "Impact speed: the impactor's velocity relative to the target").required().positive();
+      p.real("angle", dim::angle, "Impact angle between the line of centres at contact and the velocity; 0: head-on")
+          .def(0.0).min(0.0).max(1.5707963267948966, true);
+      p.real("offset_angle", dim::angle, "Small tilt of the line of centres out of the impact plane, to break the "
+             "lattice symmetry (the seed sets the impactor 'a few degrees above the target')")
+          .def(0.05235987755982988).min(0.0).max(0.5235987755982988);
+      p.real("separation", dim::length, "Gap between the two surfaces at the start; 0: touching").def(0.0).min(0.0);
+      p.real("node_mass_ratio_limit", dim::none, "Largest node-mass ratio between impactor and target accepted "
+             "(either way up); raise it to run a mismatched pair anyway").def(1.1).min(1.0);
+      p.choice("frame", {"centre-of-momentum", "target"},
+               "Frame of the run: the centre of momentum (the whole system at rest at the origin) or the target's rest frame")
+          .def(std::string{"centre-of-momentum"});
+      s.push_back({"impact", "Places two bodies for a collision: the impactor touching the target, moving at `speed`; "
+                             "sets their positions and velocities (give neither in `bodies`).", p});
     }
     {
       ParameterSchema p;

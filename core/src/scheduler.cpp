@@ -306,6 +306,15 @@ RunResult Scheduler::run(const std::optional<fs::path>& restart) {
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) f[i] = h[i] + half * r[i];
       }
+      if (damping_time_ > 0) {
+        const double keep = std::exp(-dt / damping_time_);
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+          v.x[i] *= keep;
+          v.y[i] *= keep;
+          v.z[i] *= keep;
+        }
+      }
       if (hydro) hydro->constrain(store);
     }
     now = next;

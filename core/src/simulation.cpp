@@ -1,9 +1,12 @@
 #include "ejecta/core/simulation.hpp"
 
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "ejecta/core/plugin_loader.hpp"
+#include "ejecta/core/scheduler.hpp"
 #include "ejecta/sdk/constants.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/format.hpp"
@@ -109,35 +112,125 @@ Simulation::Simulation(Scenario scenario, PluginLoader& loader)
     scene_.mean_density = ref.density;
     scene_.radius = ref.radius;
   }
+  if (!scenario_.run.has("restart")) place_bodies();
 }
 
 Simulation::~Simulation() = default;
 
-void Simulation::build_initial_conditions() {
+namespace {
+
+sdk::PlacementRequest request_for(const BodySpec& body) {
+  sdk::PlacementRequest req;
+  req.radius = body.radius;
+  req.shape = body.shape;
+  req.size = body.size;
+  req.count = body.count;
+  req.nodes_across = body.nodes_across;
+  req.seed = body.seed;
+  return req;
+}
+
+}  // namespace
+
+void Simulation::place_bodies() {
   PhaseTimer timer(timings_, "initial_conditions");
-  std::vector<sdk::Placement> placements;
+  placements_.assign(scenario_.bodies.size(), {});
+  const std::optional<ImpactSpec>& impact = scenario_.impact;
+  auto place = [&](std::size_t b) {
+    BodySpec& body = scenario_.bodies[b];
+    sdk::Placement placed = placers_[b]->place(request_for(body));
+    if (placed.positions.empty())
+      throw sdk::InputError("bodies." + body.name + ": placer '" + body.placer.name + "' placed no nodes");
+    return placed;
+  };
+  for (std::size_t b = 0; b < scenario_.bodies.size(); ++b)
+    if (!(impact && impact->match_node_mass && static_cast<int>(b) == impact->impactor)) placements_[b] = place(b);
+  if (impact) {
+    // The seed: "the number of nodes in the impactors is chosen to match the mass-per-node with
+    // the target as closely as possible". A placer's count is approximate, so ask again with a
+    // corrected count until the node mass is as close as the placer allows.
+    BodySpec& target = scenario_.bodies[impact->target];
+    BodySpec& impactor = scenario_.bodies[impact->impactor];
+    const double m_target = target.mass() / static_cast<double>(placements_[impact->target].positions.size());
+    auto ratio = [&](const sdk::Placement& p) {
+      const double r = impactor.mass() / static_cast<double>(p.positions.size()) / m_target;
+      return std::max(r, 1.0 / r);
+    };
+    if (impact->match_node_mass) {
+      const auto want = std::max<std::int64_t>(1, std::llround(impactor.mass() / m_target));
+      std::int64_t ask = want, best_ask = want;
+      sdk::Placement best;
+      for (int attempt = 0; attempt < 6; ++attempt) {
+        impactor.count = ask;
+        sdk::Placement p = place(impact->impactor);
+        const auto got = static_cast<std::int64_t>(p.positions.size());
+        if (best.positions.empty() || ratio(p) < ratio(best)) {
+          best = std::move(p);
+          best_ask = ask;
+        }
+        if (got == want) break;
+        const std::int64_t next = std::max<std::int64_t>(1, ask + (want - got));
+        if (next == ask) break;
+        ask = next;
+      }
+      impactor.count = best_ask;  // the request that gave `best`: a settling run re-places the same nodes
+      placements_[impact->impactor] = std::move(best);
+    }
+    const auto& pi = placements_[impact->impactor];
+    const double m_impactor = impactor.mass() / static_cast<double>(pi.positions.size());
+    const double r = ratio(pi);
+    char line[320];
+    std::snprintf(line, sizeof line,
+                  "impact: impactor %s %zu nodes of %.6g kg, target %s %zu nodes of %.6g kg: node-mass ratio %.4f%s",
+                  impactor.name.c_str(), pi.positions.size(), m_impactor, target.name.c_str(),
+                  placements_[impact->target].positions.size(), m_target, m_impactor / m_target,
+                  impact->match_node_mass ? " (count matched)" : "");
+    sdk::log::info(line);
+    if (r > impact->node_mass_ratio_limit) {
+      ProblemList problems;
+      std::snprintf(line, sizeof line,
+                    "impact: the impactor's node mass is %.4g times the target's (%zu nodes of %.6g kg against %zu of "
+                    "%.6g kg); the limit is node_mass_ratio_limit = %.4g",
+                    m_impactor / m_target, pi.positions.size(), m_impactor, placements_[impact->target].positions.size(),
+                    m_target, impact->node_mass_ratio_limit);
+      problems.add(impact->where, std::string(line) +
+                                      (impact->match_node_mass
+                                           ? "; the placer '" + impactor.placer.name + "' cannot reach a closer count at this size"
+                                           : "; remove bodies." + impactor.name + ".nodes_across/count to match it "
+                                             "automatically, or raise impact.node_mass_ratio_limit"));
+      if (std::ifstream in(impact->where.file, std::ios::binary); in) {  // quote the line with a caret
+        std::stringstream text;
+        text << in.rdbuf();
+        problems.add_source(impact->where.file, text.str());
+      }
+      throw ScenarioError(problems);
+    }
+  }
+  for (std::size_t b = 0; b < scenario_.bodies.size(); ++b) {
+    const BodySpec& body = scenario_.bodies[b];
+    // A profiled sphere: the placer filled it uniformly; move the equal-mass nodes radially so
+    // that they follow the profile (radial_profile.hpp), before the body's offset is added.
+    if (body.profile != ProfileKind::uniform) remap_radially(body.density_profile(), placements_[b].positions);
+  }
+}
+
+void Simulation::build_initial_conditions() {
+  if (placements_.empty()) place_bodies();
+  std::vector<Settled> settled(scenario_.bodies.size());
+  for (std::size_t b = 0; b < scenario_.bodies.size(); ++b)
+    if (scenario_.bodies[b].relax > 0) {
+      PhaseTimer timer(timings_, "relaxation");
+      settled[b] = relax_body(b);
+    }
+  PhaseTimer timer(timings_, "initial_conditions");
   std::size_t total = 0;
   scene_.spacing = std::numeric_limits<double>::infinity();
   for (std::size_t b = 0; b < scenario_.bodies.size(); ++b) {
-    const BodySpec& body = scenario_.bodies[b];
-    sdk::PlacementRequest req;
-    req.radius = body.radius;
-    req.shape = body.shape;
-    req.size = body.size;
-    req.count = body.count;
-    req.nodes_across = body.nodes_across;
-    req.seed = body.seed;
-    placements.push_back(placers_[b]->place(req));
-    if (placements.back().positions.empty())
-      throw sdk::InputError("bodies." + body.name + ": placer '" + body.placer.name + "' placed no nodes");
-    // A profiled sphere: the placer filled it uniformly; move the equal-mass nodes radially so
-    // that they follow the profile (radial_profile.hpp), before the body's offset is added.
-    if (body.profile != ProfileKind::uniform) remap_radially(body.density_profile(), placements.back().positions);
-    total += placements.back().positions.size();
+    total += placements_[b].positions.size();
     // The scene spacing (softening, h_max, diagnostics) stays the placer's lattice spacing, also
     // for a profiled body: the mean spacing of its nodes, the local spacing (m/rho)^(1/3) where
     // rho(r) equals the mean density (docs/scenarios.md, "Density profiles").
-    scene_.spacing = std::min(scene_.spacing, placements.back().spacing);
+    scene_.spacing = std::min(scene_.spacing, placements_[b].spacing);
   }
   store_.resize(total);
   auto x = store_.vec3(field::position.name);
@@ -150,7 +243,7 @@ void Simulation::build_initial_conditions() {
   std::size_t i = 0;
   for (std::size_t b = 0; b < scenario_.bodies.size(); ++b) {
     const BodySpec& body = scenario_.bodies[b];
-    const auto& pos = placements[b].positions;
+    const auto& pos = settled[b].positions.empty() ? placements_[b].positions : settled[b].positions;
     const double node_mass = body.mass() / static_cast<double>(pos.size());
     const sdk::Domain& dom = scenario_.domain;
     const bool profiled = body.profile != ProfileKind::uniform;
@@ -177,9 +270,14 @@ void Simulation::build_initial_conditions() {
       }
       ++i;
     }
+    // A settled body keeps the state its settling run ended in (density, internal energy,
+    // smoothing length, ...), not the profile's.
+    for (const auto& [name, values] : settled[b].reals)
+      if (store_.has(name) && store_.spec(name).type == sdk::FieldType::real && values.size() == pos.size())
+        std::copy(values.begin(), values.end(), store_.real(name).begin() + static_cast<std::ptrdiff_t>(i - pos.size()));
     if (body.blast_energy > 0) deposit_blast(body, i - pos.size(), i);
     sdk::log::info("body " + body.name + ": " + std::to_string(pos.size()) + " nodes (" + body.placer.name +
-                   "), node spacing " + std::to_string(placements[b].spacing) + " m");
+                   "), node spacing " + std::to_string(placements_[b].spacing) + " m");
     if (profiled)
       sdk::log::info("body " + body.name + ": " + std::string(profile_name(body.profile)) +
                      " density profile, nodes moved radially; local spacing (m/rho)^(1/3) from " + sdk::format_number(local_lo) +
@@ -187,6 +285,82 @@ void Simulation::build_initial_conditions() {
                      sdk::format_number(profile.node_density(0.0, pos.size())) + " kg/m^3, surface " +
                      sdk::format_number(profile.density(body.radius)) + " kg/m^3");
   }
+}
+
+// Settling (bodies.NAME.relax): the body alone, at rest at the origin, with the scene's physics
+// and timestep criteria, its velocities damped with tau = relax_damping clock times, for relax
+// clock times; the run is written to <output>/relax/NAME like any run (snapshots, diagnostics,
+// manifest), so the settling can be inspected. The nodes are the ones placed for the main run
+// (the settling run re-places them from the same request: placers are deterministic).
+Simulation::Settled Simulation::relax_body(std::size_t b) {
+  const BodySpec& body = scenario_.bodies[b];
+  Scenario sub = scenario_;
+  Registry& reg = loader_.registry();
+  for (auto& m : sub.materials)  // components keep spans into their store: fresh instances
+    if (m.eos_instance) m.eos_instance = reg.create<sdk::Eos>(m.eos.name, m.eos.params);
+  BodySpec alone = body;
+  alone.position.setZero();
+  alone.velocity.setZero();
+  alone.relax = 0;
+  sub.bodies = {alone};
+  sub.impact.reset();
+  sub.analyses.clear();
+  sub.reference_body = 0;
+  // The clock: the body's gravity time (G rho_bar)^-1/2 (seed A1) or its sound-crossing time
+  // 2R / c_s at the mean density and the body's internal energy.
+  double clock = 1.0 / std::sqrt(sdk::constants::G * body.density);
+  std::string clock_name = "gravity";
+  if (body.relax_sound_clock) {
+    double p = 0, c = 0;
+    scenario_.materials[body.material].eos_instance->evaluate_one(body.density, body.internal_energy, p, c);
+    if (!(c > 0))
+      throw sdk::InputError("bodies." + body.name + ".relax_clock: the sound speed at the mean density is " +
+                            format_real(c) + " m/s; use relax_clock: gravity");
+    clock = 2.0 * body.radius / c;
+    clock_name = "sound-crossing";
+  }
+  const double duration = body.relax * clock, tau = body.relax_damping * clock;
+  sub.run.set("end_time", duration);
+  sub.run.set("checkpoint_every", std::int64_t{0});
+  sub.output.set("directory", (output_dir_ / "relax" / body.name).string());
+  sub.output.set("snapshot_every", sdk::ParamValue{});
+  sub.source = scenario_.source;
+  sdk::log::info("body " + body.name + ": settling alone for " + format_real(body.relax) + " " + clock_name +
+                 " times (" + sdk::format_number(duration) + " s), damping time " + sdk::format_number(tau) + " s -> " +
+                 sub.output.string("directory"));
+
+  Simulation sim(std::move(sub), loader_);
+  std::filesystem::create_directories(sim.output_dir());
+  io::RunContext ctx = context_;
+  ctx.command_line += (ctx.command_line.empty() ? "" : " ") + std::string("(settling of bodies.") + body.name + ")";
+  io::Sinks sinks = io::attach_sinks(sim, ctx);
+  Scheduler scheduler(sim);
+  scheduler.set_damping(tau);
+  const RunResult r = scheduler.run();
+
+  const auto& st = sim.store();
+  const auto x = st.vec3(field::position.name);
+  const auto v = st.vec3(field::velocity.name);
+  const auto m = st.real(field::mass.name);
+  Settled out;
+  double mass = 0, ek = 0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    mass += m[i];
+    com += m[i] * x[i];
+    ek += 0.5 * m[i] * v[i].squaredNorm();
+  }
+  com /= mass;
+  for (std::size_t i = 0; i < st.size(); ++i) out.positions.push_back(x[i] - com);
+  for (const auto& f : st.fields())
+    if (f.type == sdk::FieldType::real && f.name != field::mass.name) {
+      const auto values = st.real(f.name);
+      out.reals[f.name].assign(values.begin(), values.end());
+    }
+  const double v_esc = std::sqrt(2.0 * sdk::constants::G * mass / body.radius);
+  sdk::log::info("body " + body.name + ": settled after " + std::to_string(r.last.step) + " steps; v_rms / v_esc = " +
+                 sdk::format_number(std::sqrt(2.0 * ek / mass) / v_esc) + " at the end (velocities then set to zero)");
+  return out;
 }
 
 // The Sedov-Taylor point explosion: blast_energy shared by mass among the body's nodes within

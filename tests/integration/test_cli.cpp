@@ -43,9 +43,9 @@ std::string show(const CommandResult& r) {
   return "exit " + std::to_string(r.exit_code) + "\n--- stdout:\n" + r.out + "\n--- stderr:\n" + r.err;
 }
 
-// The quickstart, shrunk to a few milliseconds: 6 nodes across (136 nodes), 3 steps.
+// The cold collapse, shrunk to a few milliseconds: 6 nodes across (136 nodes), 3 steps.
 std::vector<std::string> tiny_run(const fs::path& out, std::vector<std::string> extra = {}) {
-  std::vector<std::string> args{"run", "scenarios/quickstart.yaml", "--quiet", "--out", out.string(),
+  std::vector<std::string> args{"run", "scenarios/verification/cold_collapse.yaml", "--quiet", "--out", out.string(),
                                 "--set", "bodies.sphere.nodes_across=6", "--set", "run.max_steps=3"};
   args.insert(args.end(), extra.begin(), extra.end());
   return args;
@@ -196,9 +196,9 @@ TEST(CliDescribe, UnknownNameIsBadInputWithASuggestion) {
 // ---- every CLI flag reaches resolved.yaml (LESSONS: a CLI option parsed and then ignored) -------
 
 TEST(CliFlags, SetChangesTheResolvedScenario) {
-  const auto base = ejecta({"check", "scenarios/quickstart.yaml", "--json"});
+  const auto base = ejecta({"check", "scenarios/verification/cold_collapse.yaml", "--json"});
   ASSERT_EQ(base.exit_code, 0) << show(base);
-  const auto set = ejecta({"check", "scenarios/quickstart.yaml", "--json", "--set", "physics.gravity.softening_factor=0.25",
+  const auto set = ejecta({"check", "scenarios/verification/cold_collapse.yaml", "--json", "--set", "physics.gravity.softening_factor=0.25",
                            "--set", "run.end_time=100 s", "--set", "bodies.sphere.nodes_across=6"});
   ASSERT_EQ(set.exit_code, 0) << show(set);
   const YAML::Node before = YAML::Load(json::parse(base.out)["resolved"].get<std::string>());
@@ -321,11 +321,11 @@ TEST(CliExitCodes, BadInputIsTwo) {
   const auto missing = ejecta({"check", (dir / "no-such-file.yaml").string()});
   EXPECT_EQ(missing.exit_code, 2) << show(missing);
   EXPECT_NE(missing.err.find("no-such-file.yaml"), std::string::npos) << show(missing);
-  const auto option = ejecta({"run", "scenarios/quickstart.yaml", "--no-such-option"});
+  const auto option = ejecta({"run", "scenarios/verification/cold_collapse.yaml", "--no-such-option"});
   EXPECT_EQ(option.exit_code, 2) << show(option);
   const auto subcommand = ejecta({"frobnicate"});
   EXPECT_EQ(subcommand.exit_code, 2) << show(subcommand);
-  const auto threads = ejecta({"run", "scenarios/quickstart.yaml", "--threads", "-1"});
+  const auto threads = ejecta({"run", "scenarios/verification/cold_collapse.yaml", "--threads", "-1"});
   EXPECT_EQ(threads.exit_code, 2) << show(threads);
 }
 

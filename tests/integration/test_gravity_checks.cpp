@@ -200,9 +200,9 @@ TEST(GravityChecks, SpherePotentialErrorFallsWithResolution) {
 }
 
 TEST(GravityChecks, SpherePotentialOfTheQuickstartSphere) {
-  // The quickstart's sphere (no probes) at its start.
-  const fs::path out = scratch_dir() / "quickstart";
-  ASSERT_EQ(run_scenario(source_path("scenarios/quickstart.yaml"), out, {"run.max_steps=0"}).exit_code, 0);
+  // The cold collapse's sphere (no probes) at its start.
+  const fs::path out = scratch_dir() / "cold_collapse";
+  ASSERT_EQ(run_scenario(source_path("scenarios/verification/cold_collapse.yaml"), out, {"run.max_steps=0"}).exit_code, 0);
   const Verified v = verify("sphere-potential", out);
   EXPECT_EQ(v.result.exit_code, 0) << v.result.out << v.result.err;
   EXPECT_EQ(value(v, "probes"), 0.0);
@@ -288,11 +288,11 @@ TEST(ParticleIDs, StableAcrossRunsAndThreadCounts) {
 }
 
 TEST(ParticleIDs, KeepTheirParticlesThroughARun) {
-  // The quickstart for a few steps on 1 and 2 threads: the last snapshots hold the same IDs,
+  // The cold collapse for a few steps on 1 and 2 threads: the last snapshots hold the same IDs,
   // and a particle's ID still names the same particle (each body's nodes start where they were
   // placed; after 5 steps of a cold collapse none has moved by more than a small fraction of
   // the spacing).
-  const fs::path file = source_path("scenarios/quickstart.yaml");
+  const fs::path file = source_path("scenarios/verification/cold_collapse.yaml");
   const fs::path dir = scratch_dir(), one = dir / "threads1", two = dir / "threads2";
   ASSERT_EQ(run_scenario(file, one, {"run.max_steps=5"}, {"--threads", "1"}).exit_code, 0);
   ASSERT_EQ(run_scenario(file, two, {"run.max_steps=5"}, {"--threads", "2"}).exit_code, 0);

@@ -1,5 +1,5 @@
 // One scenario, two gravity solvers: `--set physics.gravity.solver=direct` and `=octree` run the
-// quickstart collapse; ParticleIDs match, the octree's potentials agree with the exact sum and
+// cold collapse (scenarios/verification/cold_collapse.yaml); ParticleIDs match, the octree's potentials agree with the exact sum and
 // the two collapses end in the same place; the manifest names the solver and its softening.
 #include <gtest/gtest.h>
 
@@ -21,7 +21,7 @@ namespace {
 fs::path run(const std::string& solver, const std::vector<std::string>& extra = {}) {
   static const fs::path base = scratch_dir();  // one per test process (scratch_dir() starts afresh)
   const fs::path out = base / solver;
-  std::vector<std::string> args{"run", source_path("scenarios/quickstart.yaml").string(), "--quiet",
+  std::vector<std::string> args{"run", source_path("scenarios/verification/cold_collapse.yaml").string(), "--quiet",
                                 "--out", out.string(), "--set", "physics.gravity.solver=" + solver};
   args.insert(args.end(), extra.begin(), extra.end());
   const auto r = run_cli(args);
@@ -80,7 +80,7 @@ TEST(GravitySolvers, SetSwitchesTheSolverInTheSameScenario) {
 }
 
 TEST(GravitySolvers, AGravityOnlySceneLoadsNoHydroAndNoEos) {
-  // "Model only what a scene requires": the quickstart (no materials) loads a gravity solver,
+  // "Model only what a scene requires": the cold collapse (no materials) loads a gravity solver,
   // the softening kernel, a timestep criterion and a placer, and allocates no hydro field.
   const fs::path out = run("octree", {"--set", "run.max_steps=1"});
   const auto manifest = nlohmann::json::parse(read_text(out / "manifest.json"));
@@ -95,11 +95,11 @@ TEST(GravitySolvers, AGravityOnlySceneLoadsNoHydroAndNoEos) {
 }
 
 TEST(GravitySolvers, OctreeOnlyKeysAreRefusedByDirect) {
-  const auto r = run_cli({"check", source_path("scenarios/quickstart.yaml").string(), "--set",
+  const auto r = run_cli({"check", source_path("scenarios/verification/cold_collapse.yaml").string(), "--set",
                           "physics.gravity.solver=direct", "--set", "physics.gravity.theta=0.7"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("unknown key 'theta' in physics.gravity"), std::string::npos) << r.err;
-  const auto ok = run_cli({"check", source_path("scenarios/quickstart.yaml").string(), "--set",
+  const auto ok = run_cli({"check", source_path("scenarios/verification/cold_collapse.yaml").string(), "--set",
                            "physics.gravity.solver=octree", "--set", "physics.gravity.theta=0.7"});
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
 }

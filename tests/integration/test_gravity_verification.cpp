@@ -118,9 +118,9 @@ TEST(GravityVerification, EvrardCheckRefusesAnUnfinishedRun) {
 }
 
 TEST(GravityVerification, EvrardCheckRefusesAnotherSetup) {
-  // The quickstart is a uniform, gravity-only sphere.
-  const fs::path out = scratch_dir() / "quickstart";
-  const CommandResult run = run_cli({"run", source_path("scenarios/quickstart.yaml").string(), "--out", out.string(),
+  // The cold collapse is a uniform, gravity-only sphere.
+  const fs::path out = scratch_dir() / "cold_collapse";
+  const CommandResult run = run_cli({"run", source_path("scenarios/verification/cold_collapse.yaml").string(), "--out", out.string(),
                                      "--quiet", "--set", "run.max_steps=2", "--set", "bodies.sphere.nodes_across=8"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const CommandResult check = run_cli({"verify", "evrard", out.string()});
@@ -143,7 +143,7 @@ TEST(GravityVerification, PlummerSphereStartsOnItsProfile) {
   // A gravity-only Plummer sphere (a = R/3, truncated at R): the nodes' enclosed mass follows
   // M(<r) and the mass is the uniform body's.
   const fs::path out = scratch_dir() / "plummer";
-  const CommandResult run = run_cli({"run", source_path("scenarios/quickstart.yaml").string(), "--out", out.string(),
+  const CommandResult run = run_cli({"run", source_path("scenarios/verification/cold_collapse.yaml").string(), "--out", out.string(),
                                      "--quiet", "--set", "run.max_steps=0", "--set", "bodies.sphere.profile=plummer",
                                      "--set", "bodies.sphere.scale_radius=333 km"});
   ASSERT_EQ(run.exit_code, 0) << run.err;

@@ -42,7 +42,7 @@ std::map<std::string, std::vector<unsigned char>> datasets(const fs::path& file)
 }
 
 std::vector<std::string> common_args(const fs::path& out) {
-  return {"run", source_path("scenarios/quickstart.yaml").string(), "--quiet", "--out", out.string(),
+  return {"run", source_path("scenarios/verification/cold_collapse.yaml").string(), "--quiet", "--out", out.string(),
           "--set", "bodies.sphere.nodes_across=8", "--set", "output.snapshot_every=0.05 t_ff",
           "--set", "run.checkpoint_every=10"};
 }

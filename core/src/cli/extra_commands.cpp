@@ -8,12 +8,14 @@ namespace ejecta::cli {
 Subcommand add_eos_command(CLI::App&);
 Subcommand add_eos_conformance_command(CLI::App&);
 Subcommand add_verify_command(CLI::App&);
+Subcommand add_compare_placers_command(CLI::App&);
 
 std::vector<Subcommand> add_extra_subcommands(CLI::App& app) {
   std::vector<Subcommand> list;
   list.push_back(add_eos_command(app));
   list.push_back(add_eos_conformance_command(app));
   list.push_back(add_verify_command(app));
+  list.push_back(add_compare_placers_command(app));
   return list;
 }
 

@@ -89,6 +89,7 @@ int run_command(const ScenarioArgs& a, bool quiet, const std::string& command_li
 
   io::RunContext ctx{command_line, a.scenario, used_threads, !quiet && !a.json};
   io::Sinks sinks = io::attach_sinks(sim, ctx);
+  sim.set_run_context(ctx);  // settling runs (bodies.NAME.relax) write their output alike
   core::Scheduler scheduler(sim);
   try {
     const core::RunResult r = scheduler.run(restart);

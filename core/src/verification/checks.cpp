@@ -8,6 +8,7 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "ejecta/core/placement_quality.hpp"
 #include "ejecta/core/plugin_loader.hpp"
 #include "ejecta/core/problems.hpp"
 #include "ejecta/core/scenario.hpp"
@@ -455,6 +456,45 @@ CheckResult evrard(const fs::path& dir, PluginLoader& loader, const Settings& s)
   return r;
 }
 
+// A settled hydrostatic body (bodies.NAME.hydrostatic, usually with relax) left alone under
+// self-gravity and hydro must sit still: v_rms / v_esc and the drift of its mass-weighted rms
+// radius between the first and the last snapshot (placement_quality.hpp, settling()).
+CheckResult settled(const fs::path& dir, PluginLoader& loader, const Settings& s) {
+  const Run run = open_run(dir, loader, s);
+  const Scenario& sc = run.scenario;
+  const std::string setup = " (a settled body: one sphere under self-gravity and hydro, at rest)";
+  if (!sc.gravity) bad(s, "the run has no self-gravity (physics.gravity)" + setup);
+  if (!sc.hydro) bad(s, "the run has no hydrodynamics (physics.hydro)" + setup);
+  if (sc.bodies.size() != 1) bad(s, "the run has " + std::to_string(sc.bodies.size()) + " bodies, not one" + setup);
+  const BodySpec& b = sc.bodies.front();
+  if (b.shape != sdk::BodyShape::sphere) bad(s, "body '" + b.name + "' must be a sphere" + setup);
+  if (b.velocity.norm() != 0.0) bad(s, "body '" + b.name + "' must start at rest" + setup);
+  const Snapshot first = read_snapshot(run.snapshots.front());
+  const Snapshot last = read_snapshot(run.snapshots.back());
+  const double end_time = sc.run.real("end_time");
+  if (!(last.time >= end_time * (1.0 - 1e-9)))
+    bad(s, "the run stopped at t = " + format_real(last.time) + " s (the last snapshot, '" +
+               last.path.filename().string() + "'), before run.end_time = " + format_real(end_time) +
+               " s; run it to the end (raise run.max_steps?)");
+  for (const Snapshot* snap : {&first, &last}) require_dataset(*snap, snap->velocity[0], "Velocities");
+  auto state = [](const Snapshot& snap) {
+    return BodyState{sdk::ConstVec3Span(snap.position[0].data(), snap.position[1].data(), snap.position[2].data(), snap.size()),
+                     sdk::ConstVec3Span(snap.velocity[0].data(), snap.velocity[1].data(), snap.velocity[2].data(), snap.size()),
+                     snap.mass};
+  };
+  const SettlingMetrics m = settling(state(first), state(last), b.radius);
+  const auto t_grav = sc.scene_units.find("t_grav");
+  CheckResult r = result_for(run, s, &last);
+  r.metrics.push_back(thresholded(s, "v_rms_over_v_esc", m.v_rms_over_v_esc));
+  r.metrics.push_back(thresholded(s, "radius_drift", std::abs(m.radius_drift)));
+  r.metrics.push_back(info("r90_drift", m.r90_drift));
+  r.metrics.push_back(info("v_rms_initial_over_v_esc", m.v_rms_initial / m.v_esc));
+  r.metrics.push_back(info("v_esc", m.v_esc));
+  if (t_grav != sc.scene_units.end()) r.metrics.push_back(info("t_over_t_grav", last.time / t_grav->second.value));
+  if (b.structure) r.metrics.push_back(info("central_pressure_structure", b.structure->central_pressure));
+  return r;
+}
+
 // sum_i m_i |v_i| and sum_i m_i |x_i| |v_i| of a snapshot.
 std::pair<double, double> momentum_scales(const Snapshot& snap) {
   double p = 0.0, l = 0.0;
@@ -747,6 +787,10 @@ const std::vector<VerificationProblem>& verification_problems() {
       {"evrard",
        "Evrard collapse (rho ~ 1/r gas sphere under self-gravity): total-energy conservation to run.end_time",
        {{"energy_error", 2e-3, true, "max |E_tot(t) - E_tot(0)| / |E_pot(0)| (diagnostics.csv)"}}},
+      {"settled",
+       "A hydrostatic body left alone sits still: v_rms / v_esc at the end and the drift of its rms radius",
+       {{"v_rms_over_v_esc", 1e-2, true, "sqrt(sum m |v - v_com|^2 / M) / sqrt(2 G M / R) in the last snapshot"},
+        {"radius_drift", 1e-2, true, "|r_rms(end) / r_rms(start) - 1|, r_rms the mass-weighted rms radius about the centre of mass"}}},
       {"momentum",
        "Conservation of linear and angular momentum over diagnostics.csv",
        {{"linear_momentum_drift", 1e-12, true, "max |p(t) - p(0)| / sum m |v|"},
@@ -831,6 +875,7 @@ CheckResult run_check(std::string_view name, const fs::path& run_dir, PluginLoad
   if (p.name == "kepler") return check_kepler(run_dir, loader, t);
   if (p.name == "sphere-potential") return check_sphere_potential(run_dir, loader, t);
   if (p.name == "evrard") return check_evrard(run_dir, loader, t);
+  if (p.name == "settled") return run_named("settled", settled, run_dir, loader, t);
   return check_momentum(run_dir, loader, t);
 }
 

@@ -11,6 +11,8 @@
 //                                                                  M(<r)/M = [r^2 (R^2 + a^2) / (R^2 (r^2 + a^2))]^(3/2)
 //              (Plummer 1911 with scale radius a; the untruncated sphere has mass
 //              M (R^2 + a^2)^(3/2) / R^3, and rho(R) = rho_bar a^2 / (R^2 + a^2)).
+//   tabulated  rho(r) and M(<r) given at radii 0 = r_0 < ... < r_n = R (a hydrostatic body:
+//              hydrostatic.hpp), interpolated linearly; rho_bar = M(<R) / (4/3 pi R^3).
 //
 // Remap. The placer fills the uniform sphere; its nodes have equal masses M/N, so the fraction of
 // them inside r0 is (r0/R)^3. Moving each node radially to the r with M(<r)/M = (r0/R)^3 keeps
@@ -25,16 +27,18 @@
 // densely towards the centre, less densely outside).
 #include <Eigen/Core>
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace ejecta::core {
 
-enum class ProfileKind { uniform, power_law, plummer };
+enum class ProfileKind { uniform, power_law, plummer, tabulated };
 
 // "uniform", "power-law", "plummer" (the scenario's spelling) and back; an unknown name throws
-// sdk::InputError.
+// sdk::InputError. A tabulated profile is not named in scenarios (bodies get one from
+// `hydrostatic:`); its name is "tabulated".
 std::string_view profile_name(ProfileKind k);
 ProfileKind parse_profile_kind(std::string_view name);
 
@@ -44,6 +48,11 @@ class DensityProfile {
   // law) or a scale radius <= 0 (Plummer). Unused arguments are ignored.
   DensityProfile(ProfileKind kind, double radius, double mean_density, double exponent = 1.0,
                  double scale_radius = 0.0);
+  // A tabulated profile: radii ascending from 0 to R, with the density and the enclosed mass
+  // (non-decreasing, from 0) at each. Throws sdk::InputError for fewer than two points, radii
+  // that do not start at 0 or do not ascend, or a negative density.
+  static DensityProfile tabulated(std::vector<double> radius, std::vector<double> density,
+                                  std::vector<double> enclosed_mass);
 
   ProfileKind kind() const { return kind_; }
   double radius() const { return radius_; }
@@ -67,8 +76,15 @@ class DensityProfile {
   double node_density(double r, std::size_t nodes) const;
 
  private:
+  struct Table {
+    std::vector<double> r, rho, m;  // m: M(<r) / M
+  };
+  // Linear interpolation in the table: the value of `column` at r (clamped to [0, R]).
+  double interpolate(const std::vector<double>& column, double r) const;
+
   ProfileKind kind_;
   double radius_, mean_density_, exponent_ = 0.0, scale_radius_ = 0.0;
+  std::shared_ptr<const Table> table_;  // tabulated only; shared, so copies stay cheap
 };
 
 // Moves each position (relative to the body's centre, as a placer returns them) radially to

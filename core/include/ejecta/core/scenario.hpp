@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "ejecta/core/hydrostatic.hpp"
+#include "ejecta/core/problems.hpp"
 #include "ejecta/core/radial_profile.hpp"
 #include "ejecta/sdk/domain.hpp"
 #include "ejecta/sdk/eos.hpp"
@@ -41,7 +43,19 @@ struct BodySpec {
   ProfileKind profile = ProfileKind::uniform;
   double profile_exponent = 1.0;  // power-law: rho ~ r^-n
   double scale_radius = 0.0;      // plummer: a [m]
-  DensityProfile density_profile() const { return {profile, radius, density, profile_exponent, scale_radius}; }
+  // Hydrostatic bodies (bodies.NAME.hydrostatic) carry their solved structure; `profile` is then
+  // `tabulated` and `density` the structure's mean density.
+  HydrostaticMethod hydrostatic = HydrostaticMethod::none;
+  std::shared_ptr<const HydrostaticProfile> structure;
+  std::shared_ptr<const DensityProfile> table;  // the structure as a density profile
+  DensityProfile density_profile() const {
+    return table ? *table : DensityProfile{profile, radius, density, profile_exponent, scale_radius};
+  }
+  bool cold = false;  // internal_energy_profile: cold (u = 0)
+  // Settling alone before the run (bodies.NAME.relax): `relax` clock times with dv/dt = -v/tau,
+  // tau = relax_damping clock times.
+  double relax = 0.0, relax_damping = 0.25;
+  bool relax_sound_clock = false;  // relax_clock: sound-crossing (else gravity)
   double blast_energy = 0.0, blast_radius = 0.0;   // point explosion (0: none / nearest node)
   std::int64_t nodes_across = 0, count = 0;
   std::uint64_t seed = 0;
@@ -49,6 +63,18 @@ struct BodySpec {
   ComponentChoice placer;
   double volume() const;
   double mass() const { return density * volume(); }  // any profile: density is the mean
+};
+
+// The impact block: two bodies placed for a collision (Scenario::impact). The loader sets the
+// bodies' positions and velocities from it; the Simulation matches the impactor's node mass.
+struct ImpactSpec {
+  int target = -1, impactor = -1;  // indices into Scenario::bodies
+  double speed = 0.0, angle = 0.0, offset_angle = 0.0, separation = 0.0;
+  double node_mass_ratio_limit = 1.1;
+  bool centre_of_momentum = true;
+  bool match_node_mass = false;  // the impactor gave no resolution: choose its count
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  // target centre -> impactor centre at contact
+  SourceLocation where;  // the `impact:` section, for errors found while placing nodes
 };
 
 struct AnalysisSpec {
@@ -65,6 +91,7 @@ struct Scenario {
   sdk::Domain domain;  // open space unless `domain.periodic` says otherwise
   std::vector<MaterialSpec> materials;
   std::vector<BodySpec> bodies;
+  std::optional<ImpactSpec> impact;
   std::optional<ComponentChoice> gravity, hydro;
   std::string hydro_kernel;  // physics.hydro.kernel
   // physics.gravity.softening_kernel as written (auto, plummer or a kernel name); the

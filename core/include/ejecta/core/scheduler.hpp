@@ -20,6 +20,9 @@ class Scheduler {
   explicit Scheduler(Simulation& sim);
   // Runs from the initial conditions, or from `restart` (a checkpoint) when given.
   RunResult run(const std::optional<std::filesystem::path>& restart = std::nullopt);
+  // Velocity damping dv/dt = -v / tau, applied after each closing kick as v *= exp(-dt/tau):
+  // the settling runs of bodies.NAME.relax. 0 (the default): none.
+  void set_damping(double tau) { damping_time_ = tau; }
 
  private:
   struct Vote {
@@ -34,7 +37,7 @@ class Scheduler {
   io::CheckpointState state(const sdk::StepInfo& now) const;
 
   Simulation& sim_;
-  double end_time_ = 0, snapshot_every_ = 0, dt_max_ = 0, dt_min_ = 0;
+  double end_time_ = 0, snapshot_every_ = 0, dt_max_ = 0, dt_min_ = 0, damping_time_ = 0;
   std::int64_t max_steps_ = 0, checkpoint_every_ = 0;
   std::int64_t snapshot_index_ = 0;     // next snapshot file number
   std::int64_t snapshot_tick_ = 1;      // next snapshot time is tick * snapshot_every

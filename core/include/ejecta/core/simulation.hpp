@@ -10,6 +10,7 @@
 
 #include "ejecta/core/events.hpp"
 #include "ejecta/core/io/event_bus.hpp"
+#include "ejecta/core/io/sinks.hpp"
 #include "ejecta/core/scenario.hpp"
 #include "ejecta/sdk/analysis.hpp"
 #include "ejecta/sdk/gravity.hpp"
@@ -58,8 +59,14 @@ class Simulation {
   const std::vector<UsedComponent>& used_components() const { return used_; }
   std::vector<std::string> approximations() const;
 
-  // Fills the store from the bodies' placers (equal node masses within a body).
+  // Fills the store from the bodies' placements (equal node masses within a body), after
+  // settling the bodies that ask for it (bodies.NAME.relax) each alone in a run of its own.
   void build_initial_conditions();
+  // The nodes each body's placer gave (made in the constructor unless the run restarts, so a
+  // refused placement, such as a node-mass mismatch, stops the run before anything is written).
+  const std::vector<sdk::Placement>& placements() const { return placements_; }
+  // How the settling runs write their output (their progress lines, manifest); the CLI sets it.
+  void set_run_context(const io::RunContext& context) { context_ = context; }
   // Tells every component the store is ready (again): spans are resolved here.
   void setup_components();
   // Zeroes the accelerations and gathers every physics component's rates.
@@ -75,6 +82,15 @@ class Simulation {
 
  private:
   void deposit_blast(const BodySpec& body, std::size_t first, std::size_t end);
+  // Runs the placers and the radial remap; matches the impactor's node mass to the target's.
+  void place_bodies();
+  // The settled state of body b, from a damped run of the body alone: positions relative to
+  // its centre of mass, and every real field of the settled store.
+  struct Settled {
+    std::vector<Eigen::Vector3d> positions;
+    std::map<std::string, std::vector<double>> reals;
+  };
+  Settled relax_body(std::size_t b);
   Scenario scenario_;
   PluginLoader& loader_;
   sdk::ParticleStore store_;
@@ -86,6 +102,8 @@ class Simulation {
   std::vector<NamedCriterion> criteria_;
   std::vector<ScheduledAnalysis> analyses_;
   std::vector<std::shared_ptr<sdk::Placer>> placers_;  // one per body
+  std::vector<sdk::Placement> placements_;             // one per body (empty on restart)
+  io::RunContext context_;
   std::vector<UsedComponent> used_;
   std::map<std::string, double> timings_;
 };
