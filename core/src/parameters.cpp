@@ -5,6 +5,7 @@
 #include "ejecta/sdk/parameters.hpp"
 
 #include <charconv>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -60,12 +61,21 @@ const char* to_string(ParamType t) {
 // ParamSpec
 
 std::string ParamSpec::range_text() const {
+  // Angles are declared in radians (SI) but read in degrees: "0 <= angle < 90 deg".
+  const bool angle = dimension == dim::angle;
+  auto number = [angle](double v) {
+    if (!angle) return format_number(v);
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.10g", v * 180.0 / 3.14159265358979323846);
+    return std::string(buf);
+  };
+  auto bound = [&](double v) { return number(v) + (angle ? " deg" : ""); };
   // A lower bound alone reads better with the name first: "softening > 0", not "0 < softening".
   if (min_value && max_value)
-    return format_number(*min_value) + (min_exclusive ? " < " : " <= ") + name +
-           (max_exclusive ? " < " : " <= ") + format_number(*max_value);
-  if (min_value) return name + (min_exclusive ? " > " : " >= ") + format_number(*min_value);
-  if (max_value) return name + (max_exclusive ? " < " : " <= ") + format_number(*max_value);
+    return number(*min_value) + (min_exclusive ? " < " : " <= ") + name + (max_exclusive ? " < " : " <= ") +
+           bound(*max_value);
+  if (min_value) return name + (min_exclusive ? " > " : " >= ") + bound(*min_value);
+  if (max_value) return name + (max_exclusive ? " < " : " <= ") + bound(*max_value);
   return {};
 }
 

@@ -227,17 +227,20 @@ PlacementQuality measure_placement(const PlacementNodes& nodes, const sdk::Kerne
   q.all = error_stats(e, [](std::size_t) { return true; });
   const int bins = options.profile_bins;
   q.profile.resize(static_cast<std::size_t>(bins));
-  std::vector<double> sums(static_cast<std::size_t>(bins), 0.0);
+  std::vector<double> sums(static_cast<std::size_t>(bins), 0.0), radii(static_cast<std::size_t>(bins), 0.0);
   for (std::size_t i = 0; i < n; ++i) {
-    const int b = std::clamp(static_cast<int>(std::floor(r[i] / R * bins)), 0, bins - 1);
-    ++q.profile[static_cast<std::size_t>(b)].nodes;
-    sums[static_cast<std::size_t>(b)] += e[i];
+    const auto b = static_cast<std::size_t>(std::clamp(static_cast<int>(std::floor(r[i] / R * bins)), 0, bins - 1));
+    ++q.profile[b].nodes;
+    sums[b] += e[i];
+    radii[b] += r[i] / R;
   }
   for (int b = 0; b < bins; ++b) {
     RadialBin& bin = q.profile[static_cast<std::size_t>(b)];
+    const double count = static_cast<double>(bin.nodes);
     bin.r_lo = static_cast<double>(b) / bins;
     bin.r_hi = static_cast<double>(b + 1) / bins;
-    bin.mean_error = bin.nodes > 0 ? sums[static_cast<std::size_t>(b)] / static_cast<double>(bin.nodes) : kNaN;
+    bin.mean_radius = bin.nodes > 0 ? radii[static_cast<std::size_t>(b)] / count : kNaN;
+    bin.mean_error = bin.nodes > 0 ? sums[static_cast<std::size_t>(b)] / count : kNaN;
   }
   return q;
 }

@@ -1,8 +1,10 @@
 #include "ejecta/core/reference_docs.hpp"
 
+#include <cstdio>
 #include <sstream>
 
 #include "ejecta/core/scenario.hpp"
+#include "ejecta/sdk/constants.hpp"
 
 namespace ejecta::core {
 
@@ -39,7 +41,14 @@ std::string format_default(const sdk::ParamSpec& s) {
   return std::visit([&](const auto& x) -> std::string {
     using T = std::decay_t<decltype(x)>;
     if constexpr (std::is_same_v<T, std::monostate>) return "unset";
-    else if constexpr (std::is_same_v<T, double>) return with_unit(format_real(x), s);
+    else if constexpr (std::is_same_v<T, double>) {
+      if (s.dimension == sdk::dim::angle) {  // radians inside, degrees for readers
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.10g deg", x * 180.0 / sdk::constants::pi);
+        return std::string(buf);
+      }
+      return with_unit(format_real(x), s);
+    }
     else if constexpr (std::is_same_v<T, std::int64_t>) return std::to_string(x);
     else if constexpr (std::is_same_v<T, bool>) return x ? "true" : "false";
     else if constexpr (std::is_same_v<T, std::string>) return x.empty() ? "\"\"" : x;

@@ -185,7 +185,7 @@ void Simulation::place_bodies() {
                   impactor.name.c_str(), pi.positions.size(), m_impactor, target.name.c_str(),
                   placements_[impact->target].positions.size(), m_target, m_impactor / m_target,
                   impact->match_node_mass ? " (count matched)" : "");
-    sdk::log::info(line);
+    impact_report_ = line;  // logged when the nodes go into the store, once run.log is open
     if (r > impact->node_mass_ratio_limit) {
       ProblemList problems;
       std::snprintf(line, sizeof line,
@@ -223,6 +223,7 @@ void Simulation::build_initial_conditions() {
       settled[b] = relax_body(b);
     }
   PhaseTimer timer(timings_, "initial_conditions");
+  if (!impact_report_.empty()) sdk::log::info(impact_report_);
   std::size_t total = 0;
   scene_.spacing = std::numeric_limits<double>::infinity();
   for (std::size_t b = 0; b < scenario_.bodies.size(); ++b) {
@@ -322,6 +323,7 @@ Simulation::Settled Simulation::relax_body(std::size_t b) {
   const double duration = body.relax * clock, tau = body.relax_damping * clock;
   sub.run.set("end_time", duration);
   sub.run.set("checkpoint_every", std::int64_t{0});
+  sub.run.set("max_steps", std::int64_t{1000000000});  // run.max_steps is the main run's
   sub.output.set("directory", (output_dir_ / "relax" / body.name).string());
   sub.output.set("snapshot_every", sdk::ParamValue{});
   sub.source = scenario_.source;

@@ -1,5 +1,5 @@
 # A misspelt top-level section.
-# expect: tests/errors/unknown_key_top_level.yaml:11:1: error: unknown key 'bodys' in the scenario; did you mean 'bodies'? (allowed: domain, materials, bodies, physics, timestep, run, output, analysis, schema_version, plugin_paths)
+# expect: tests/errors/unknown_key_top_level.yaml:11:1: error: unknown key 'bodys' in the scenario; did you mean 'bodies'? (allowed: domain, materials, bodies, impact, physics, timestep, run, output, analysis, schema_version, plugin_paths)
 schema_version: 1
 bodies:
   sphere: {radius: 1000 km, density: 1000 kg/m^3, placer: grid, nodes_across: 6}

@@ -1,13 +1,14 @@
 // `ejecta compare-placers`: builds a small ice sphere with each placer, runs it briefly and
 // compares the placements (core/src/cli/compare_placers_command.cpp). The files it writes, the
 // ordering of the measured qualities (a lattice's density scatter is far below random points'),
-// a multi-body scenario cut down to one body, and the refusals: an unknown placer or body exits
-// 2 with a did-you-mean and writes nothing. A missing matplotlib only warns.
+// a multi-body scenario cut down to one body (an impactor keeping its matched node count), the
+// user scenario scenarios/placer-comparison.yaml, and the refusals: an unknown placer or body
+// exits 2 with a did-you-mean and writes nothing. A missing matplotlib only warns.
 //
 // Every command runs from the source folder with EJECTA_PLUGIN_PATH emptied (as test_cli.cpp).
 // The sphere has ~700 nodes (11 across; hcp packs ~1000 into the same sphere), runs 0.2 t_grav
 // on one thread (OpenMP barriers on a busy 2-core machine cost more than a second thread gains
-// at this size): about 3 s for all four placers.
+// at this size): 1-2 s for all four placers; the whole file takes about 4 s.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -70,6 +71,19 @@ const char* kTwoBodies = R"(schema_version: 1
 bodies:
   target: {radius: 1000 km, density: 1000 kg/m^3, placer: grid, nodes_across: 10}
   moon: {radius: 300 km, density: 1000 kg/m^3, placer: grid, nodes_across: 6, position: [5000 km, 0, 0]}
+physics:
+  gravity: {solver: direct, softening_factor: 0.5}
+timestep:
+  acceleration: {fraction: 0.05}
+run: {end_time: 0.8 t_ff}
+)";
+
+// An impact: the impactor takes its node count from the node-mass match with the target.
+const char* kImpact = R"(schema_version: 1
+bodies:
+  target: {radius: 1000 km, density: 1000 kg/m^3, placer: grid, nodes_across: 16}
+  impactor: {radius: 300 km, density: 1000 kg/m^3, placer: random}
+impact: {target: target, impactor: impactor, speed: 3 km/s}
 physics:
   gravity: {solver: direct, softening_factor: 0.5}
 timestep:
@@ -227,6 +241,47 @@ TEST(ComparePlacers, OneBodyOfSeveralWithoutEvolution) {
   EXPECT_NEAR(jm.at("radius").get<double>(), 3e5, 1e-6);
   EXPECT_LT(row(jm, "grid")->at("nodes").get<int>(), 200);  // 6 across: ~113
   EXPECT_TRUE(fs::exists(out_moon / "placers.md"));
+}
+
+// The impactor alone (the impact block dropped) keeps the node count its node-mass match gives
+// it in the full scene: 59 nodes (the random placer places exactly that many).
+TEST(ComparePlacers, ImpactorAloneKeepsItsMatchedNodeCount) {
+  const fs::path dir = scratch_dir();
+  const fs::path scenario = dir / "impact.yaml", out = dir / "out";
+  write_file(scenario, kImpact);
+  const CommandResult r = ejecta({"compare-placers", scenario.string(), "--out", out.string(), "--body", "impactor",
+                                  "--placers", "random,grid", "--gravity-times", "0", "--threads", "1", "--no-plot"});
+  ASSERT_EQ(r.exit_code, 0) << show(r);
+  const json j = json::parse(read_text(out / "placers.json"));
+  EXPECT_EQ(j.at("body"), "impactor");
+  const int matched = row(j, "random")->at("nodes").get<int>();
+  EXPECT_GT(matched, 40);
+  EXPECT_LT(matched, 80);
+  EXPECT_NEAR(row(j, "grid")->at("nodes").get<int>(), matched, 0.1 * matched);
+  const std::string resolved = read_text(out / "random" / "resolved.yaml");
+  EXPECT_NE(resolved.find("count: " + std::to_string(matched)), std::string::npos) << resolved;
+  EXPECT_EQ(resolved.find("impact:"), std::string::npos) << resolved;
+}
+
+// The user scenario (scenarios/placer-comparison.yaml) loads and measures: every placer builds
+// about 4,000 nodes (`count`) of the hydrostatic ice sphere; placements only (0 gravity times).
+TEST(ComparePlacers, UserScenarioPlacementsOnly) {
+  const fs::path out = scratch_dir() / "out";
+  const CommandResult r = ejecta({"compare-placers", "scenarios/placer-comparison.yaml", "--out", out.string(),
+                                  "--gravity-times", "0", "--threads", "1", "--no-plot"});
+  ASSERT_EQ(r.exit_code, 0) << show(r);
+  const json j = json::parse(read_text(out / "placers.json"));
+  EXPECT_EQ(j.at("body"), "target");
+  ASSERT_GE(j.at("placers").size(), 4u);  // grid, hcp, shells, random (and any other placer found)
+  for (const char* p : {"grid", "hcp", "shells", "random"}) {
+    SCOPED_TRACE(p);
+    const json* x = row(j, p);
+    ASSERT_NE(x, nullptr);
+    EXPECT_NEAR(x->at("nodes").get<double>(), 4000.0, 0.03 * 4000.0);
+  }
+  EXPECT_EQ(j["placers"][0].at("placer"), "grid");  // the table's order: grid, hcp, shells, random
+  EXPECT_GT(row(j, "random")->at("bulk").at("scatter").get<double>(), 0.1);
+  EXPECT_LT(row(j, "hcp")->at("bulk").at("scatter").get<double>(), 1e-3);
 }
 
 }  // namespace

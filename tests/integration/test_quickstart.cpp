@@ -41,11 +41,17 @@ const QuickstartRun& quickstart() {
 
 }  // namespace
 
-TEST(Quickstart, RunsToTheEndInUnderAMinuteWithEveryOutput) {
+TEST(Quickstart, RunsToTheEndWithEveryOutput) {
   const auto& q = quickstart();
   ASSERT_EQ(q.result.exit_code, 0) << q.result.err;
   RecordProperty("wall_seconds", std::to_string(q.wall_seconds));
-  EXPECT_LT(q.wall_seconds, 60.0);
+  // 16 s alone on the 2-core machine (docs/benchmarks.md); ctest runs another test beside it,
+  // and a sanitizer build is several times slower.
+#if defined(__SANITIZE_ADDRESS__)
+  EXPECT_LT(q.wall_seconds, 600.0);
+#else
+  EXPECT_LT(q.wall_seconds, 90.0);
+#endif
   for (const char* f : {"resolved.yaml", "diagnostics.csv", "manifest.json", "run.log", "snapshots.xmf",
                         "snapshot_0000.h5", "snapshot_0005.h5"})
     EXPECT_TRUE(fs::exists(q.out / f)) << f;

@@ -119,7 +119,12 @@ TEST(PlacementQuality, CubicLatticeSpacingNeighboursAndLatticeSum) {
   // The radial profile: 20 bins over [0, 1], holding every node.
   ASSERT_EQ(q.profile.size(), 20u);
   std::int64_t in_bins = 0;
-  for (const auto& bin : q.profile) in_bins += bin.nodes;
+  for (const auto& bin : q.profile) {
+    in_bins += bin.nodes;
+    if (bin.nodes == 0) continue;
+    EXPECT_GE(bin.mean_radius, bin.r_lo);  // where its nodes are (none lies beyond R here)
+    EXPECT_LT(bin.mean_radius, bin.r_hi);
+  }
   EXPECT_EQ(in_bins, q.nodes);
   EXPECT_NEAR(q.profile[5].mean_error, lattice_sum - 1.0, 1e-12);  // r/R in [0.25, 0.3): bulk
   EXPECT_LT(q.profile.back().mean_error, -0.1);                    // the outermost bin: kernels cut off

@@ -25,7 +25,8 @@
 // A scenario with several bodies is cut down to the chosen one (--body, default the most massive):
 // the others and a top-level `impact:` section are dropped before loading. Body keys that belong
 // to the original placer (and not to the one being tried) are dropped too, so that a body written
-// for one placer can be built by another.
+// for one placer can be built by another. An impactor whose node count comes from the impact
+// block's node-mass match gets, alone, the count that match gives it in the full scenario.
 //
 // Exit codes: 0 ok; 1 a run failed (the others still run and are reported); 2 bad input (unknown
 // placer or body, a scenario error, a box body): reported before anything runs or is written.
@@ -280,14 +281,15 @@ json row_json(const Row& r) {
     j["bulk"] = stats_json(q.bulk);
     j["surface"] = stats_json(q.surface);
     j["all"] = stats_json(q.all);
-    json r_lo = json::array(), r_hi = json::array(), n = json::array(), e = json::array();
+    json r_lo = json::array(), r_hi = json::array(), n = json::array(), rm = json::array(), e = json::array();
     for (const auto& b : q.profile) {
       r_lo.push_back(b.r_lo);
       r_hi.push_back(b.r_hi);
       n.push_back(b.nodes);
-      e.push_back(b.mean_error);  // NaN (an empty bin) is written as null
+      rm.push_back(b.mean_radius);  // NaN (an empty bin) is written as null
+      e.push_back(b.mean_error);
     }
-    j["profile"] = {{"r_lo", r_lo}, {"r_hi", r_hi}, {"nodes", n}, {"mean_error", e}};
+    j["profile"] = {{"r_lo", r_lo}, {"r_hi", r_hi}, {"nodes", n}, {"mean_radius", rm}, {"mean_error", e}};
   }
   const auto& s = r.settle;
   const bool ok = r.settled_measured;
@@ -398,7 +400,7 @@ std::string markdown(const Context& c, const std::vector<Row>& rows) {
   std::ostringstream md;
   md << "# Node placers compared: " << c.scenario << ", body `" << c.body << "`\n\n";
   md << "```\n" << c.command_line << "\n```\n\n";
-  md << "Body: radius " << fmt("%.6g", c.radius) << " m, mean density " << fmt("%.6g", c.mean_density)
+  md << "Body: radius " << fmt("%.6g", c.radius / 1e3) << " km, mean density " << fmt("%.6g", c.mean_density)
      << " kg/m^3, mass " << fmt("%.6g", c.mass) << " kg; t_grav = (G rho)^-1/2 = " << fmt("%.6g", c.t_grav)
      << " s. Kernel `" << c.kernel << "`.\n";
   if (c.gravity_times > 0)
@@ -463,13 +465,10 @@ Subcommand add_compare_placers_command(CLI::App& app) {
             const Args& a = *args;
             if (!std::isfinite(a.gravity_times))
               throw sdk::InputError("command line: --gravity-times must be a finite number of gravity times");
-            const Context base = [&] {
-              Context c;
-              c.scenario = a.scenario;
-              c.gravity_times = a.gravity_times;
-              c.command_line = command_line_text(a);
-              return c;
-            }();
+            Context ctx;
+            ctx.scenario = a.scenario;
+            ctx.gravity_times = a.gravity_times;
+            ctx.command_line = command_line_text(a);
             core::Registry registry;
             core::PluginLoader loader(registry);
 
@@ -513,12 +512,24 @@ Subcommand add_compare_placers_command(CLI::App& app) {
             std::string name_chars = body_name;
             for (char& ch : name_chars)
               if (ch == '/' || ch == '\\') ch = '_';
+            // An impactor that takes its resolution from the impact block's node-mass match has
+            // neither nodes_across nor count of its own: alone, it gets the count the match gives
+            // it in the full scene.
+            std::vector<std::string> resolution;
+            if (full.impact && full.impact->match_node_mass && full.impact->impactor == body_index) {
+              core::Simulation whole(full, loader);  // places the bodies (and matches the node mass)
+              const std::size_t n = whole.placements().at(static_cast<std::size_t>(body_index)).positions.size();
+              resolution.push_back("bodies." + body_name + ".count=" + std::to_string(n));
+              sdk::log::info("compare-placers: body " + body_name + " alone gets count " + std::to_string(n) +
+                             ", its node-mass match in the full scenario");
+            }
             std::vector<core::Scenario> scenarios;
             std::vector<std::string> display;
             for (const auto& p : placers) {
               const VariantText v = variant_text(original, root, body_name, p, loader);
               core::ScenarioOptions o;
               o.overrides = a.sets;
+              o.overrides.insert(o.overrides.end(), resolution.begin(), resolution.end());
               o.overrides.push_back("bodies." + body_name + ".placer=" + yaml_quoted(p));
               o.overrides.push_back("output.directory=" + yaml_quoted((out_dir / p).string()));
               if (a.threads >= 0) o.overrides.push_back("run.threads=" + std::to_string(a.threads));
@@ -541,10 +552,11 @@ Subcommand add_compare_placers_command(CLI::App& app) {
             if (!loader.ensure("kernel", kernel_name))
               throw sdk::InputError(core::unknown_name("kernel", kernel_name, loader.known_names("kernel")));
             const sdk::KernelTable kernel = registry.create<sdk::Kernel>(kernel_name, sdk::Parameters{})->table();
+            // run.threads as `ejecta run` reads it (the scenario's, or --threads).
+            const int threads = static_cast<int>(s0.run.integer("threads"));
             const bool continuity =
                 s0.hydro && s0.hydro->params.has("density") && s0.hydro->params.string("density") == "continuity";
 
-            Context ctx = base;
             const core::BodySpec& spec0 = s0.bodies.front();
             ctx.body = body_name;
             ctx.kernel = kernel_name;
@@ -560,14 +572,18 @@ Subcommand add_compare_placers_command(CLI::App& app) {
                                     : "eta (m / rho)^(1/3) with the kernel's eta = " + fmt("%.4g", kernel.eta());
 
             // Every simulation is made (its components check the scene) before any folder is written.
+            // The placement happens here, so its time is part of each run's wall time. (The
+            // scenarios are moved into the simulations: s0 and spec0 are not used after this.)
             std::vector<std::unique_ptr<core::Simulation>> sims;
             std::vector<std::string> resolved;
+            std::vector<double> setup_seconds;
             for (auto& sc : scenarios) {
+              const auto start = std::chrono::steady_clock::now();
               resolved.push_back(sc.resolved_yaml);
               sims.push_back(std::make_unique<core::Simulation>(std::move(sc), loader));
+              setup_seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
             }
 
-            const int threads = a.threads > 0 ? a.threads : 0;
             if (threads > 0) omp_set_num_threads(threads);
             const int used_threads = threads > 0 ? threads : omp_get_max_threads();
             ctx.threads = used_threads;
@@ -610,7 +626,8 @@ Subcommand add_compare_placers_command(CLI::App& app) {
                   any_failed = true;
                 }
               }
-              row.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+              row.wall_seconds =
+                  setup_seconds[k] + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
               const core::BodySpec spec = sim.scenario().bodies.front();
               sims[k].reset();  // the particles are in the snapshots now
 
@@ -662,8 +679,8 @@ Subcommand add_compare_placers_command(CLI::App& app) {
             }
 
             // Tables first (the plot may fail for want of matplotlib).
-            std::cout << "compare-placers: " << a.scenario << ", body " << body_name << " (" << fmt("%.6g", ctx.radius)
-                      << " m, kernel " << kernel_name << "), "
+            std::cout << "compare-placers: " << a.scenario << ", body " << body_name << " (radius " << fmt("%.6g", ctx.radius / 1e3)
+                      << " km, kernel " << kernel_name << "), "
                       << (a.gravity_times > 0 ? core::format_real(a.gravity_times) + " t_grav each" : std::string("no evolution"))
                       << "\n"
                       << text_table(rows);
@@ -698,8 +715,11 @@ Subcommand add_compare_placers_command(CLI::App& app) {
                 core::LineSeries line;
                 line.label = r.placer;
                 line.markers = true;
+                // Each non-empty bin at the mean radius of its nodes (shells leave bins empty
+                // between their layers; a gap there would break the line).
                 for (const auto& b : r.quality.profile) {
-                  line.x.push_back(0.5 * (b.r_lo + b.r_hi));
+                  if (b.nodes == 0) continue;
+                  line.x.push_back(b.mean_radius);
                   line.y.push_back(b.mean_error);
                 }
                 plot.series.push_back(std::move(line));

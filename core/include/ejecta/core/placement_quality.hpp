@@ -74,7 +74,8 @@ struct DensityErrorStats {
 struct RadialBin {
   double r_lo = 0.0, r_hi = 0.0;  // in units of R; the last bin also holds nodes with r >= R
   std::int64_t nodes = 0;
-  double mean_error = 0.0;  // mean e of its nodes (NaN when empty)
+  double mean_radius = 0.0;  // mean r / R of its nodes (NaN when empty): where to plot the bin
+  double mean_error = 0.0;   // mean e of its nodes (NaN when empty)
 };
 
 struct PlacementQuality {

@@ -104,6 +104,7 @@ class Simulation {
   std::vector<std::shared_ptr<sdk::Placer>> placers_;  // one per body
   std::vector<sdk::Placement> placements_;             // one per body (empty on restart)
   io::RunContext context_;
+  std::string impact_report_;  // the node-mass match, for the log
   std::vector<UsedComponent> used_;
   std::map<std::string, double> timings_;
 };
