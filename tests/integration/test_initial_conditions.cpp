@@ -181,7 +181,8 @@ TEST(InitialConditions, SettlingIsWrittenAndTheBodyStartsAtRest) {
 
 TEST(InitialConditions, SettledTargetSitsStillForFiveGravityTimes) {
   // The check users run, at 10 nodes across (~700 nodes): settled for 1 gravity time, then left
-  // alone for the scenario's 5. Measured v_rms / v_esc = ... and radius drift ...
+  // alone for the scenario's 5. Measured v_rms / v_esc = 5.2e-4 and radius drift 4.2e-4, 20 times
+  // inside the thresholds (without the settling: see docs/scenarios.md, "Settling").
   const fs::path out = scratch_dir() / "out";
   const auto r = run_scenario(source_path("scenarios/verification/settled_target.yaml"), out,
                               {"bodies.target.nodes_across=10", "bodies.target.relax=1"});
@@ -201,4 +202,44 @@ TEST(VerificationLong, SettledTarget16Across) {
   RecordProperty("v_rms_over_v_esc", std::to_string(metric(j, "v_rms_over_v_esc")));
   RecordProperty("radius_drift", std::to_string(metric(j, "radius_drift")));
   EXPECT_TRUE(j.at("passed").get<bool>()) << j.dump(2);
+}
+
+namespace {
+
+// The largest |e_tot(t) - e_tot(0)| over diagnostics.csv, relative to the initial kinetic energy
+// (the impact's energy in the centre-of-momentum frame).
+double energy_error_over_impact_energy(const fs::path& out) {
+  const auto d = core::verification::read_diagnostics(out / "diagnostics.csv");
+  const auto e = d.column("e_tot"), k = d.column("e_kin");
+  double worst = 0;
+  for (double v : e) worst = std::max(worst, std::abs(v - e.front()));
+  return worst / k.front();
+}
+
+}  // namespace
+
+TEST(InitialConditions, SeedImpactRunsAtTestResolution) {
+  // scenarios/impact-ice-1000km.yaml shrunk: 10 nodes across the target (~740 nodes, an
+  // impactor of ~6), a short settling, the first 0.05 t_grav of the impact.
+  const fs::path out = scratch_dir() / "out";
+  const auto r = run_scenario(source_path("scenarios/impact-ice-1000km.yaml"), out,
+                              {"bodies.target.nodes_across=10", "bodies.target.relax=0.25", "run.end_time=0.05 t_grav"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out / "relax" / "target" / "diagnostics.csv"));
+  const std::string log = read_text(out / "run.log");
+  EXPECT_NE(log.find("(count matched)"), std::string::npos) << log;
+  const double err = energy_error_over_impact_energy(out);
+  RecordProperty("energy_error_over_impact_energy", std::to_string(err));
+  EXPECT_LT(err, 2e-3);
+}
+
+TEST(VerificationLong, SeedImpactAsWritten) {
+  // The scenario as written: 16 across (~3,000 nodes), settled for 2 t_grav, 0.25 t_grav of
+  // impact at 13 km/s.
+  const fs::path out = scratch_dir() / "out";
+  const auto r = run_scenario(source_path("scenarios/impact-ice-1000km.yaml"), out, {});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const double err = energy_error_over_impact_energy(out);
+  RecordProperty("energy_error_over_impact_energy", std::to_string(err));
+  EXPECT_LT(err, 2e-3);
 }
