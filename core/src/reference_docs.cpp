@@ -53,7 +53,12 @@ std::string format_default(const sdk::ParamSpec& s) {
     else if constexpr (std::is_same_v<T, bool>) return x ? "true" : "false";
     else if constexpr (std::is_same_v<T, std::string>) return x.empty() ? "\"\"" : x;
     else if constexpr (std::is_same_v<T, Eigen::Vector3d>)
-      return with_unit("[" + format_real(x[0]) + ", " + format_real(x[1]) + ", " + format_real(x[2]) + "]", s);
+    {
+      // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "[" + a + ...
+      std::string v = "[";
+      for (int k = 0; k < 3; ++k) v.append(k ? ", " : "").append(format_real(x[k]));
+      return with_unit(v + "]", s);
+    }
     else {
       std::string out = "[";
       for (std::size_t i = 0; i < x.size(); ++i) out += (i ? ", " : "") + x[i];
