@@ -17,51 +17,14 @@
 #include "../../plugins/placers/grid_placer.hpp"
 #include "ejecta/sdk/constants.hpp"
 #include "ejecta/sdk/error.hpp"
+#include "placer_support.hpp"
 
 namespace {
 
 namespace sdk = ejecta::sdk;
+using namespace ejecta::test::placer;
 using ejecta::plugins::placers::GridPlacer;
 using Eigen::Vector3d;
-
-sdk::PlacementRequest across(double radius, std::int64_t n) {
-  sdk::PlacementRequest r;
-  r.radius = radius;
-  r.nodes_across = n;
-  return r;
-}
-sdk::PlacementRequest counted(double radius, std::int64_t n) {
-  sdk::PlacementRequest r;
-  r.radius = radius;
-  r.count = n;
-  return r;
-}
-
-double max_radius(const sdk::Placement& p) {
-  double r = 0.0;
-  for (const auto& x : p.positions) r = std::max(r, x.norm());
-  return r;
-}
-
-Vector3d centre(const sdk::Placement& p) {
-  Vector3d c = Vector3d::Zero();
-  for (const auto& x : p.positions) c += x;
-  return c / static_cast<double>(p.positions.size());
-}
-
-// Smallest and largest nearest-neighbour distance over all nodes (O(N^2), fine for a few 1000).
-std::pair<double, double> nearest_neighbour_range(const sdk::Placement& p) {
-  double lo = 1e300, hi = 0.0;
-  const auto& x = p.positions;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    double best = 1e300;
-    for (std::size_t j = 0; j < x.size(); ++j)
-      if (j != i) best = std::min(best, (x[j] - x[i]).squaredNorm());
-    lo = std::min(lo, std::sqrt(best));
-    hi = std::max(hi, std::sqrt(best));
-  }
-  return {lo, hi};
-}
 
 sdk::PlacementRequest box_across(const Vector3d& size, std::int64_t n) {
   sdk::PlacementRequest r;

@@ -14,42 +14,14 @@
 #include "../../plugins/placers/random_placer.hpp"
 #include "ejecta/sdk/constants.hpp"
 #include "ejecta/sdk/error.hpp"
+#include "placer_support.hpp"
 
 namespace {
 
 namespace sdk = ejecta::sdk;
+using namespace ejecta::test::placer;
 using ejecta::plugins::placers::RandomPlacer;
 using Eigen::Vector3d;
-
-sdk::PlacementRequest across(double radius, std::int64_t n, std::uint64_t seed = 0) {
-  sdk::PlacementRequest r;
-  r.radius = radius;
-  r.nodes_across = n;
-  r.seed = seed;
-  return r;
-}
-sdk::PlacementRequest counted(double radius, std::int64_t n, std::uint64_t seed = 0) {
-  sdk::PlacementRequest r;
-  r.radius = radius;
-  r.count = n;
-  r.seed = seed;
-  return r;
-}
-sdk::PlacementRequest box(const Vector3d& size, std::int64_t across_n, std::int64_t count, std::uint64_t seed = 0) {
-  sdk::PlacementRequest r;
-  r.shape = sdk::BodyShape::box;
-  r.size = size;
-  r.nodes_across = across_n;
-  r.count = count;
-  r.seed = seed;
-  return r;
-}
-
-Vector3d centre(const sdk::Placement& p) {
-  Vector3d c = Vector3d::Zero();
-  for (const auto& x : p.positions) c += x;
-  return c / static_cast<double>(p.positions.size());
-}
 
 std::string error_of(const sdk::PlacementRequest& r) {
   try {

@@ -14,35 +14,16 @@
 #include "../../plugins/placers/shells_placer.hpp"
 #include "ejecta/sdk/constants.hpp"
 #include "ejecta/sdk/error.hpp"
+#include "placer_support.hpp"
 
 namespace {
 
 namespace sdk = ejecta::sdk;
+using namespace ejecta::test::placer;
 using ejecta::plugins::placers::ShellsPlacer;
 using Eigen::Vector3d;
 
-sdk::PlacementRequest across(double radius, std::int64_t n, std::uint64_t seed = 0) {
-  sdk::PlacementRequest r;
-  r.radius = radius;
-  r.nodes_across = n;
-  r.seed = seed;
-  return r;
-}
-sdk::PlacementRequest counted(double radius, std::int64_t n, std::uint64_t seed = 0) {
-  sdk::PlacementRequest r;
-  r.radius = radius;
-  r.count = n;
-  r.seed = seed;
-  return r;
-}
-
 ShellsPlacer unrotated() { return ShellsPlacer(sdk::Parameters({{"rotate", false}})); }
-
-Vector3d centre(const sdk::Placement& p) {
-  Vector3d c = Vector3d::Zero();
-  for (const auto& x : p.positions) c += x;
-  return c / static_cast<double>(p.positions.size());
-}
 
 // Nearest-neighbour distance of every node (O(N^2), fine for a few 1000).
 std::vector<double> nearest_neighbour(const sdk::Placement& p) {

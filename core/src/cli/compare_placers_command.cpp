@@ -92,14 +92,6 @@ struct Args {
   bool no_plot = false;
 };
 
-std::string yaml_quoted(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') q += '\\';
-    q += c;
-  }
-  return q + "\"";
-}
 
 std::string fmt(const char* format, double v) {
   if (std::isnan(v)) return "";

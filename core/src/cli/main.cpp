@@ -32,16 +32,6 @@ namespace {
 
 constexpr int kOk = 0, kRuntimeFailure = 1, kBadInput = 2;
 
-// A YAML double-quoted scalar, so paths with ':' or '#' stay strings.
-std::string yaml_quoted(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') q += '\\';
-    q += c;
-  }
-  return q + "\"";
-}
-
 struct ScenarioArgs {
   std::string scenario;
   std::vector<std::string> sets;
@@ -52,8 +42,8 @@ struct ScenarioArgs {
   core::ScenarioOptions options() const {
     core::ScenarioOptions o;
     o.overrides = sets;  // every CLI flag becomes a key of the scenario, so resolved.yaml shows it
-    if (!out.empty()) o.overrides.push_back("output.directory=" + yaml_quoted(out));
-    if (!restart.empty()) o.overrides.push_back("run.restart=" + yaml_quoted(restart));
+    if (!out.empty()) o.overrides.push_back("output.directory=" + cli::yaml_quoted(out));
+    if (!restart.empty()) o.overrides.push_back("run.restart=" + cli::yaml_quoted(restart));
     if (threads >= 0) o.overrides.push_back("run.threads=" + std::to_string(threads));
     return o;
   }
