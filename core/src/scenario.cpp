@@ -516,6 +516,8 @@ Scenario load_scenario_text(const std::string& text, const std::string& display_
     const YAML::Node impact = root["impact"];
     const std::string impactor_name =
         impact.IsMap() && impact["impactor"].IsScalar() ? impact["impactor"].Scalar() : std::string{};
+    const std::string impact_target_name =
+        impact.IsMap() && impact["target"].IsScalar() ? impact["target"].Scalar() : std::string{};
     const YAML::Node phys = root["physics"];
     const bool hydro_scene = phys.IsMap() && phys["hydro"].IsDefined() && !phys["hydro"].IsNull();
     const bool gravity_scene = phys.IsMap() && phys["gravity"].IsDefined() && !phys["gravity"].IsNull();
@@ -673,6 +675,12 @@ Scenario load_scenario_text(const std::string& text, const std::string& display_
         b_out["density"] = format_real(body.density);
       } else if (!p[0].has("material") && b.IsMap()) {
         c.error(b, path, path + ": a body without a material needs a 'density'");
+      }
+      // The impact block sets its bodies' positions and velocities: resolved.yaml leaves them
+      // out, so that it loads back.
+      if (name == impactor_name || name == impact_target_name) {
+        b_out.remove("position");
+        b_out.remove("velocity");
       }
       bodies_out[name] = b_out;
       s.bodies.push_back(std::move(body));

@@ -61,6 +61,17 @@ TEST(Quickstart, RunsToTheEndWithEveryOutput) {
   EXPECT_EQ(manifest["end"]["reason"], "end_time");
 }
 
+TEST(Quickstart, ResolvedScenarioLoadsBackToItself) {
+  // resolved.yaml of an impact leaves out what the impact block sets (positions, velocities)
+  // and the matched impactor count, so it validates and resolves to the same text.
+  const auto& q = quickstart();
+  ASSERT_EQ(q.result.exit_code, 0) << q.result.err;
+  const auto check = run_cli({"check", (q.out / "resolved.yaml").string(), "--json"});
+  ASSERT_EQ(check.exit_code, 0) << check.out << check.err;
+  const auto j = nlohmann::json::parse(check.out);
+  EXPECT_EQ(j.at("resolved").get<std::string>(), read_text(q.out / "resolved.yaml"));
+}
+
 TEST(Quickstart, LogsTheMatchedNodeMassAndHydrostaticBodies) {
   const auto& q = quickstart();
   ASSERT_EQ(q.result.exit_code, 0) << q.result.err;
