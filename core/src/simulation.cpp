@@ -186,6 +186,7 @@ void Simulation::place_bodies() {
                   placements_[impact->target].positions.size(), m_target, m_impactor / m_target,
                   impact->match_node_mass ? " (count matched)" : "");
     impact_report_ = line;  // logged when the nodes go into the store, once run.log is open
+    impact_node_mass_ratio_ = m_impactor / m_target;
     if (r > impact->node_mass_ratio_limit) {
       ProblemList problems;
       std::snprintf(line, sizeof line,

@@ -59,6 +59,18 @@ TEST(Quickstart, RunsToTheEndWithEveryOutput) {
   const auto manifest = nlohmann::json::parse(read_text(q.out / "manifest.json"));
   EXPECT_EQ(manifest["status"], "finished");
   EXPECT_EQ(manifest["end"]["reason"], "end_time");
+  // The manifest records what the initial conditions made: nodes, node masses, the match.
+  ASSERT_EQ(manifest["bodies"].size(), 2u);
+  EXPECT_EQ(manifest["bodies"][0]["name"], "target");
+  EXPECT_EQ(manifest["bodies"][0]["placer"], "hcp");
+  EXPECT_EQ(manifest["bodies"][0]["hydrostatic"], "exact");
+  EXPECT_GT(manifest["bodies"][0]["central_pressure"].get<double>(), 2.5e7);  // 2 pi/3 G rho^2 R^2 = 29 MPa
+  const double ratio = manifest["impact"]["node_mass_ratio"].get<double>();
+  EXPECT_NEAR(ratio, manifest["bodies"][1]["node_mass"].get<double>() / manifest["bodies"][0]["node_mass"].get<double>(),
+              1e-12 * ratio);
+  EXPECT_EQ(manifest["impact"]["count_matched"], true);
+  EXPECT_EQ(manifest["particles"].get<std::size_t>(),
+            manifest["bodies"][0]["nodes"].get<std::size_t>() + manifest["bodies"][1]["nodes"].get<std::size_t>());
 }
 
 TEST(Quickstart, ResolvedScenarioLoadsBackToItself) {

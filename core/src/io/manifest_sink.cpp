@@ -34,6 +34,25 @@ void ManifestSink::write(const std::string& status, const core::RunEnded* end) c
   j["resolved_scenario"] = "resolved.yaml";
   j["threads"] = ctx_.threads > 0 ? ctx_.threads : omp_get_max_threads();
   j["particles"] = sim_.store().size();
+  // What the initial conditions made of each body (not on a restart: nothing was placed).
+  const auto& placements = sim_.placements();
+  const auto& sc = sim_.scenario();
+  if (placements.size() == sc.bodies.size()) {
+    j["bodies"] = json::array();
+    for (std::size_t b = 0; b < sc.bodies.size(); ++b) {
+      const core::BodySpec& body = sc.bodies[b];
+      const auto n = placements[b].positions.size();
+      json e = {{"name", body.name}, {"placer", body.placer.name}, {"nodes", n},
+                {"node_mass", n ? body.mass() / static_cast<double>(n) : 0.0}, {"mass", body.mass()},
+                {"spacing", placements[b].spacing}, {"hydrostatic", core::hydrostatic_name(body.hydrostatic)},
+                {"relax", body.relax}};
+      if (body.structure) e["central_pressure"] = body.structure->central_pressure;
+      j["bodies"].push_back(e);
+    }
+    if (sc.impact)
+      j["impact"] = {{"target", sc.bodies[sc.impact->target].name}, {"impactor", sc.bodies[sc.impact->impactor].name},
+                     {"node_mass_ratio", sim_.impact_node_mass_ratio()}, {"count_matched", sc.impact->match_node_mass}};
+  }
   j["components"] = json::array();
   for (const auto& c : sim_.used_components())
     j["components"].push_back({{"kind", c.kind}, {"name", c.name}, {"version", c.version}, {"library", c.library}});

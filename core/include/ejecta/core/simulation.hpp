@@ -65,6 +65,8 @@ class Simulation {
   // The nodes each body's placer gave (made in the constructor unless the run restarts, so a
   // refused placement, such as a node-mass mismatch, stops the run before anything is written).
   const std::vector<sdk::Placement>& placements() const { return placements_; }
+  // The impactor's node mass over the target's (scenario().impact; 0 without one or on restart).
+  double impact_node_mass_ratio() const { return impact_node_mass_ratio_; }
   // How the settling runs write their output (their progress lines, manifest); the CLI sets it.
   void set_run_context(const io::RunContext& context) { context_ = context; }
   // Tells every component the store is ready (again): spans are resolved here.
@@ -105,6 +107,7 @@ class Simulation {
   std::vector<sdk::Placement> placements_;             // one per body (empty on restart)
   io::RunContext context_;
   std::string impact_report_;  // the node-mass match, for the log
+  double impact_node_mass_ratio_ = 0.0;
   std::vector<UsedComponent> used_;
   std::map<std::string, double> timings_;
 };
