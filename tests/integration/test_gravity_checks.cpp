@@ -199,7 +199,7 @@ TEST(GravityChecks, SpherePotentialErrorFallsWithResolution) {
   EXPECT_LT(value(v, "probe_max_rel_error"), 1.5e-4);
 }
 
-TEST(GravityChecks, SpherePotentialOfTheQuickstartSphere) {
+TEST(GravityChecks, SpherePotentialOfTheColdCollapseSphere) {
   // The cold collapse's sphere (no probes) at its start.
   const fs::path out = scratch_dir() / "cold_collapse";
   ASSERT_EQ(run_scenario(source_path("scenarios/verification/cold_collapse.yaml"), out, {"run.max_steps=0"}).exit_code, 0);

@@ -26,7 +26,9 @@ namespace sdk = ejecta::sdk;
 namespace {
 
 CommandResult run_scenario(const fs::path& scenario, const fs::path& out, const std::vector<std::string>& sets) {
-  std::vector<std::string> args{"run", scenario.string(), "--quiet", "--out", out.string(), "--threads", "2"};
+  // One thread: ctest runs two tests at once on the 2-core CI machine, and oversubscribed OpenMP
+  // threads spin (measured: the quickstart 50 s with 2 threads beside another test, 8.5 s alone).
+  std::vector<std::string> args{"run", scenario.string(), "--quiet", "--out", out.string(), "--threads", "1"};
   for (const auto& s : sets) {
     args.push_back("--set");
     args.push_back(s);

@@ -32,7 +32,7 @@ const QuickstartRun& quickstart() {
     r.out = scratch_dir() / "out";
     const auto t0 = std::chrono::steady_clock::now();
     r.result = run_cli({"run", source_path("scenarios/quickstart.yaml").string(), "--out", r.out.string(), "--quiet",
-                        "--threads", "2"});
+                        "--threads", "1"});  // ctest runs two tests at once on 2 cores
     r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
   }();
@@ -45,7 +45,7 @@ TEST(Quickstart, RunsToTheEndWithEveryOutput) {
   const auto& q = quickstart();
   ASSERT_EQ(q.result.exit_code, 0) << q.result.err;
   RecordProperty("wall_seconds", std::to_string(q.wall_seconds));
-  // 16 s alone on the 2-core machine (docs/benchmarks.md); ctest runs another test beside it,
+  // 12.4 s on 1 thread alone, 8.5 s on 2 (docs/benchmarks.md); ctest runs another test beside it,
   // and a sanitizer build is several times slower.
 #if defined(__SANITIZE_ADDRESS__)
   EXPECT_LT(q.wall_seconds, 600.0);
