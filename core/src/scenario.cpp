@@ -739,10 +739,10 @@ Scenario load_scenario_text(const std::string& text, const std::string& display_
       BodySpec& m = s.bodies[spec.impactor];
       const double d = t.radius + m.radius + spec.separation;
       const double a = spec.angle, o = spec.offset_angle;
-      spec.direction = Eigen::Vector3d(std::cos(a) * std::cos(o), std::sin(a) * std::cos(o), std::sin(o));
+      const Eigen::Vector3d direction(std::cos(a) * std::cos(o), std::sin(a) * std::cos(o), std::sin(o));
       t.position.setZero();
       t.velocity.setZero();
-      m.position = d * spec.direction;
+      m.position = d * direction;
       m.velocity = Eigen::Vector3d(-spec.speed, 0.0, 0.0);
       if (spec.centre_of_momentum) {
         double mass = 0;

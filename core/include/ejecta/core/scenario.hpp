@@ -73,7 +73,6 @@ struct ImpactSpec {
   double node_mass_ratio_limit = 1.1;
   bool centre_of_momentum = true;
   bool match_node_mass = false;  // the impactor gave no resolution: choose its count
-  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  // target centre -> impactor centre at contact
   SourceLocation where;  // the `impact:` section, for errors found while placing nodes
 };
 
