@@ -5,7 +5,9 @@
 # the run is in the centre-of-momentum frame. About 3,000 nodes, under a minute on 2 cores:
 #   ejecta run scenarios/quickstart.yaml
 # then look at output/quickstart/ (snapshots for ParaView/yt/h5py, diagnostics.csv,
-# manifest.json, resolved.yaml, run.log). tests/integration/test_quickstart.cpp checks that it
+# manifest.json, resolved.yaml, run.log), and analysis/bound-mass.json for how much stays bound
+# (about 87 % of the mass); `ejecta analyze output/quickstart/snapshot_0005.h5 --pass bound-mass
+# --json` measures it again on any snapshot. tests/integration/test_quickstart.cpp checks that it
 # conserves energy and momentum. The seed's own set-up, at its resolution by a parameter:
 # scenarios/impact-ice-1000km.yaml.
 schema_version: 1
@@ -41,3 +43,5 @@ run:
   end_time: 0.5 t_grav
 output:
   snapshot_every: 0.1 t_grav
+analysis:
+  bound-mass: {at: end}       # the seed's measurement: analysis/bound-mass.json, BoundFlags

@@ -763,12 +763,16 @@ Scenario load_scenario_text(const std::string& text, const std::string& display_
     out["impact"] = im_out;
   }
 
-  // Scene units from the most massive body: t_grav = (G rho)^-1/2 (seed A1), and the free-fall
-  // time of a uniform sphere, t_ff = sqrt(3 pi / (32 G rho)).
-  for (std::size_t i = 0; i < s.bodies.size(); ++i)
-    if (s.bodies[i].density > 0 && s.bodies[i].volume() > 0 &&
-        (s.reference_body < 0 || s.bodies[i].mass() > s.bodies[s.reference_body].mass()))
-      s.reference_body = static_cast<int>(i);
+  // Scene units from the target (the impact's target, else the most massive body): t_grav =
+  // (G rho)^-1/2 (seed A1), and the free-fall time of a uniform sphere, t_ff =
+  // sqrt(3 pi / (32 G rho)). "3 t_grav" in run.end_time is then the seed's "a few gravity times".
+  if (s.impact && s.bodies[s.impact->target].density > 0 && s.bodies[s.impact->target].volume() > 0)
+    s.reference_body = s.impact->target;
+  else
+    for (std::size_t i = 0; i < s.bodies.size(); ++i)
+      if (s.bodies[i].density > 0 && s.bodies[i].volume() > 0 &&
+          (s.reference_body < 0 || s.bodies[i].mass() > s.bodies[s.reference_body].mass()))
+        s.reference_body = static_cast<int>(i);
   if (s.reference_body >= 0) {
     const double rho = s.bodies[s.reference_body].density;
     s.scene_units["t_grav"] = {1.0 / std::sqrt(sdk::constants::G * rho), sdk::dim::time};
@@ -886,8 +890,26 @@ Scenario load_scenario_text(const std::string& text, const std::string& display_
       auto p = resolve_map(c, an[name], path,
                            {{"analysis.NAME", &section("analysis.NAME").schema}, {qualified("analysis", name), &e->info.schema}},
                            {}, a_out);
-      AnalysisSpec a{{"analysis", name, p[1]}, p[0].string("at"), p[0].integer("every_steps"),
-                     p[0].has("every_time") ? p[0].real("every_time") : 0.0};
+      AnalysisSpec a;
+      a.pass = {"analysis", name, p[1]};
+      a.at = p[0].string("at");
+      a.every_steps = p[0].integer("every_steps");
+      a.every_time = p[0].has("every_time") ? p[0].real("every_time") : 0.0;
+      a.stop_when_steady = p[0].string("stop_when_steady");
+      a.steady_tolerance = p[0].real("steady_tolerance");
+      if (!a.stop_when_steady.empty()) {
+        const YAML::Node key = an[name].IsMap() && an[name]["stop_when_steady"] ? an[name]["stop_when_steady"] : an[name];
+        a.where = c.where(key, path + ".stop_when_steady");
+        if (a.every_time <= 0 && a.every_steps <= 0)
+          c.error(key, path + ".stop_when_steady",
+                  path + ".stop_when_steady needs the pass on a cadence: set " + path + ".every_time (such as 0.1 t_grav) or " +
+                      path + ".every_steps");
+        if (!p[0].has("steady_over"))
+          c.error(key, path + ".stop_when_steady",
+                  path + ".stop_when_steady needs " + path + ".steady_over, the interval over which the value must be steady (such as 0.5 t_grav)");
+        else
+          a.steady_over = p[0].real("steady_over");
+      }
       s.analyses.push_back(std::move(a));
       an_out[name] = a_out;
     }

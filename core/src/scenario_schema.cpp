@@ -142,6 +142,14 @@ const std::vector<CoreSection>& core_sections() {
       p.choice("at", {"none", "start", "end", "both"}, "Run the pass at the start, the end, both or neither").def(std::string{"end"});
       p.integer("every_steps", "Also run it every N steps; 0: never").def(std::int64_t{0}).min(0);
       p.real("every_time", dim::time, "Also run it every so much simulated time; unset: never").positive();
+      p.string("stop_when_steady",
+               "Stop the run when this value of the pass (such as bound_fraction) has changed by less than "
+               "steady_tolerance over the last steady_over of simulated time; needs every_time or every_steps. "
+               "\"\": never").def(std::string{});
+      p.real("steady_tolerance", dim::none, "Largest change of the stop_when_steady value that counts as steady")
+          .def(1e-3).positive();
+      p.real("steady_over", dim::time, "The interval over which stop_when_steady looks for a change (such as 0.5 t_grav)")
+          .positive();
       s.push_back({"analysis.NAME", "One entry per analysis pass; the pass's own parameters sit beside these keys.", p});
     }
     return s;

@@ -1,5 +1,6 @@
 #include "ejecta/core/scheduler.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -34,6 +35,8 @@ Scheduler::Scheduler(Simulation& sim) : sim_(sim) {
   dt_max_ = s.timestep.has("dt_max") ? s.timestep.real("dt_max") : inf;
   dt_min_ = s.timestep.real("dt_min_fraction") * end_time_;
   analysis_ticks_.assign(sim_.analyses().size(), 1);
+  steady_history_.assign(sim_.analyses().size(), {});
+  last_run_step_.assign(sim_.analyses().size(), -1);
 }
 
 Scheduler::Vote Scheduler::choose_dt(const sdk::StepInfo& now) const {
@@ -101,14 +104,23 @@ io::CheckpointState Scheduler::state(const sdk::StepInfo& now) const {
   st.integers["snapshot_index"] = snapshot_index_;
   st.integers["snapshot_tick"] = snapshot_tick_;
   st.integers["last_snapshot_step"] = last_snapshot_step_;
-  for (std::size_t a = 0; a < analysis_ticks_.size(); ++a)
-    st.integers["analysis_tick." + std::to_string(a)] = analysis_ticks_[a];
+  for (std::size_t a = 0; a < analysis_ticks_.size(); ++a) {
+    const std::string key = std::to_string(a);
+    st.integers["analysis_tick." + key] = analysis_ticks_[a];
+    for (const auto& [k, v] : sim_.analyses()[a].pass->save()) st.reals["analysis_state." + key + "." + k] = v;
+    std::ostringstream h;
+    h.precision(17);
+    for (const auto& [t, v] : steady_history_[a]) h << t << ' ' << v << '\n';
+    if (!steady_history_[a].empty()) st.texts["analysis_steady." + key] = h.str();
+  }
   st.texts["resolved_yaml"] = sim_.scenario().resolved_yaml;
   const sdk::SceneInfo& scene = sim_.scene();
   st.reals["scene.spacing"] = scene.spacing;
   st.reals["scene.total_mass"] = scene.total_mass;
   st.reals["scene.mean_density"] = scene.mean_density;
   st.reals["scene.radius"] = scene.radius;
+  st.reals["scene.target_mass"] = scene.target_mass;
+  st.integers["scene.target_body"] = scene.target_body;
   return st;
 }
 
@@ -126,24 +138,54 @@ void Scheduler::write_checkpoint(const sdk::StepInfo& now) {
   sim_.bus().publish(CheckpointDue{sim_, now, st});
 }
 
-void Scheduler::run_analyses(const sdk::StepInfo& now, bool at_start, bool at_end) {
+std::string Scheduler::run_analyses(const sdk::StepInfo& now, bool at_start, bool at_end, bool cadence) {
   auto& passes = sim_.analyses();
+  std::string stop;
   for (std::size_t a = 0; a < passes.size(); ++a) {
     const AnalysisSpec& spec = passes[a].spec;
     bool due = (at_start && (spec.at == "start" || spec.at == "both")) ||
                (at_end && (spec.at == "end" || spec.at == "both"));
-    if (!at_start && !at_end) {
+    if (cadence) {
       if (spec.every_steps > 0 && now.step % spec.every_steps == 0) due = true;
       if (spec.every_time > 0 && now.time >= static_cast<double>(analysis_ticks_[a]) * spec.every_time) {
         due = true;
         while (static_cast<double>(analysis_ticks_[a]) * spec.every_time <= now.time) ++analysis_ticks_[a];
       }
     }
-    if (!due) continue;
-    PhaseTimer timer(sim_.timings(), "analysis");
-    auto values = passes[a].pass->analyse(sim_.store(), now, sim_.scene());
-    sim_.bus().publish(AnalysisDone{sim_, spec.pass.name, now, std::move(values)});
+    if (!due || last_run_step_[a] == now.step) continue;  // once per state: `both` and a cadence may coincide
+    last_run_step_[a] = now.step;
+    sdk::AnalysisResult result;
+    {
+      PhaseTimer timer(sim_.timings(), "analysis");
+      result = passes[a].pass->analyse(sim_.store(), {now, sim_.scene()});
+    }
+    for (const auto& w : result.warnings) sdk::log::warn("analysis." + spec.pass.name + ": " + w);
+    if (!spec.stop_when_steady.empty() && cadence) {
+      const auto it = std::find_if(result.values.begin(), result.values.end(),
+                                   [&](const sdk::AnalysisValue& v) { return v.name == spec.stop_when_steady; });
+      if (it == result.values.end())
+        throw sdk::RuntimeError("analysis." + spec.pass.name + ".stop_when_steady: the pass gave no value '" +
+                                spec.stop_when_steady + "' at step " + std::to_string(now.step));
+      auto& h = steady_history_[a];
+      h.emplace_back(now.time, it->value);
+      // The latest record at least steady_over old: the window starts there.
+      const double since = now.time - spec.steady_over;
+      std::size_t start = h.size();
+      for (std::size_t k = h.size(); k-- > 0;)
+        if (h[k].first <= since) { start = k; break; }
+      if (start < h.size()) {
+        h.erase(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(start));
+        double change = 0;
+        for (const auto& [t, v] : h) change = std::max(change, std::abs(v - it->value));
+        if (change < spec.steady_tolerance && stop.empty())
+          stop = "steady: " + spec.pass.name + "." + spec.stop_when_steady + " = " + num(it->value) +
+                 " changed by " + num(change) + " < " + num(spec.steady_tolerance) + " over the last " +
+                 num(now.time - h.front().first) + " s";
+      }
+    }
+    sim_.bus().publish(AnalysisDone{sim_, spec.pass.name, now, std::move(result)});
   }
+  return stop;
 }
 
 RunResult Scheduler::run(const std::optional<fs::path>& restart) {
@@ -159,9 +201,19 @@ RunResult Scheduler::run(const std::optional<fs::path>& restart) {
     snapshot_index_ = st.integers.at("snapshot_index");
     snapshot_tick_ = st.integers.at("snapshot_tick");
     last_snapshot_step_ = st.integers.at("last_snapshot_step");
-    for (std::size_t a = 0; a < analysis_ticks_.size(); ++a)
-      if (auto it = st.integers.find("analysis_tick." + std::to_string(a)); it != st.integers.end())
-        analysis_ticks_[a] = it->second;
+    for (std::size_t a = 0; a < analysis_ticks_.size(); ++a) {
+      const std::string key = std::to_string(a);
+      if (auto it = st.integers.find("analysis_tick." + key); it != st.integers.end()) analysis_ticks_[a] = it->second;
+      const std::string prefix = "analysis_state." + key + ".";
+      sdk::AnalysisState saved;
+      for (auto it = st.reals.lower_bound(prefix); it != st.reals.end() && it->first.starts_with(prefix); ++it)
+        saved[it->first.substr(prefix.size())] = it->second;
+      sim_.analyses()[a].pass->restore(saved);
+      if (auto it = st.texts.find("analysis_steady." + key); it != st.texts.end()) {
+        std::istringstream h(it->second);
+        for (double t, v; h >> t >> v;) steady_history_[a].emplace_back(t, v);
+      }
+    }
     sdk::SceneInfo scene = sim_.scene();
     auto real = [&](const char* key, double fallback) {
       auto it = st.reals.find(key);
@@ -171,6 +223,9 @@ RunResult Scheduler::run(const std::optional<fs::path>& restart) {
     scene.total_mass = real("scene.total_mass", scene.total_mass);
     scene.mean_density = real("scene.mean_density", scene.mean_density);
     scene.radius = real("scene.radius", scene.radius);
+    scene.target_mass = real("scene.target_mass", scene.target_mass);
+    if (auto it = st.integers.find("scene.target_body"); it != st.integers.end())
+      scene.target_body = static_cast<int>(it->second);
     sim_.restore_scene(scene);  // end_time stays the scenario's: a continuation may extend it
     sim_.setup_components();
     // The checkpoint holds the accelerations of its step: nothing is recomputed, so the
@@ -187,7 +242,8 @@ RunResult Scheduler::run(const std::optional<fs::path>& restart) {
     sim_.bus().publish(RunStarted{sim_, false});
     const Totals t0 = sim_.totals();
     sim_.bus().publish(StepEnded{sim_, now, "", t0, 0.0});
-    run_analyses(now, true, false);
+    for (auto& pass : sim_.analyses()) pass.pass->begin(store, {now, sim_.scene()});
+    run_analyses(now, true, false, false);
     write_snapshot(now);
   }
 
@@ -216,9 +272,16 @@ RunResult Scheduler::run(const std::optional<fs::path>& restart) {
   // XSPH: positions drift with v + dv, dv from the hydro solver.
   sdk::Vec3Span drift_extra;
   if (hydro && !hydro->drift_velocity().empty()) drift_extra = store.vec3(hydro->drift_velocity());
+  // The reason the loop will stop after the current state, "" while it goes on.
+  auto finished = [&]() -> std::string {
+    if (now.time >= end_time_) return "end_time";
+    if (now.step >= max_steps_) return "max_steps";
+    return {};
+  };
+  bool ended = false;  // the end-of-run passes have run
   while (true) {
-    if (now.time >= end_time_) { reason = "end_time"; break; }
-    if (now.step >= max_steps_) { reason = "max_steps"; break; }
+    if (reason.empty()) reason = finished();
+    if (!reason.empty()) break;
     Vote vote;
     {
       PhaseTimer timer(sim_.timings(), "timestep");
@@ -322,15 +385,23 @@ RunResult Scheduler::run(const std::optional<fs::path>& restart) {
     const Totals totals = sim_.totals();
     sim_.bus().publish(StepEnded{sim_, now, vote.by, totals,
                                  std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count()});
-    run_analyses(now, false, false);
+    // Passes due at the end run before the last snapshot is written, so it carries their
+    // fields (the bound flag); a pass's steady value may end the run here.
+    reason = finished();
+    const std::string steady = run_analyses(now, false, !reason.empty(), true);
+    if (reason.empty() && !steady.empty()) {
+      reason = steady;
+      run_analyses(now, false, true, false);  // the end-of-run passes, on the state that stopped it
+    }
+    if (!reason.empty()) ended = true;
     if (snapshot_every_ > 0 && now.time >= static_cast<double>(snapshot_tick_) * snapshot_every_) {
       while (static_cast<double>(snapshot_tick_) * snapshot_every_ <= now.time) ++snapshot_tick_;
       write_snapshot(now);
     }
     if (checkpoint_every_ > 0 && now.step % checkpoint_every_ == 0) write_checkpoint(now);
   }
+  if (!ended) run_analyses(now, false, true, false);  // a continued run that had nothing left to do
   write_snapshot(now);
-  run_analyses(now, false, true);
   sim_.bus().publish(RunEnded{sim_, now, reason, true});
   return {now, reason};
 }

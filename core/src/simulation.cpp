@@ -1,11 +1,14 @@
 #include "ejecta/core/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <sstream>
 
 #include "ejecta/core/plugin_loader.hpp"
+#include "ejecta/core/problems.hpp"
+#include "ejecta/core/suggest.hpp"
 #include "ejecta/core/scheduler.hpp"
 #include "ejecta/sdk/constants.hpp"
 #include "ejecta/sdk/error.hpp"
@@ -80,11 +83,26 @@ Simulation::Simulation(Scenario scenario, PluginLoader& loader)
     criteria_.push_back({c.name, crit});
     used_.push_back(used(reg, "timestep", c.name));
   }
+  ProblemList stop_problems;
   for (const auto& a : scenario_.analyses) {
     auto pass = reg.create<sdk::Analysis>(a.pass.name, a.pass.params);
     pass->declare_fields(store_);
+    // A stop condition must name a value the pass gives (when the pass declares them).
+    if (const auto names = pass->value_names();
+        !a.stop_when_steady.empty() && !names.empty() &&
+        std::find(names.begin(), names.end(), a.stop_when_steady) == names.end())
+      stop_problems.add(a.where, "analysis." + a.pass.name + ".stop_when_steady: " +
+                                     unknown_name(a.pass.name + " value", a.stop_when_steady, names));
     analyses_.push_back({a, pass});
     used_.push_back(used(reg, "analysis", a.pass.name));
+  }
+  if (!stop_problems.empty()) {
+    if (std::ifstream in(scenario_.source, std::ios::binary); in) {  // quote the lines with a caret
+      std::stringstream text;
+      text << in.rdbuf();
+      stop_problems.add_source(scenario_.source.string(), text.str());
+    }
+    throw ScenarioError(stop_problems);
   }
   for (const auto& b : scenario_.bodies) {
     placers_.push_back(reg.create<sdk::Placer>(b.placer.name, b.placer.params));
@@ -111,6 +129,8 @@ Simulation::Simulation(Scenario scenario, PluginLoader& loader)
     const BodySpec& ref = scenario_.bodies[scenario_.reference_body];
     scene_.mean_density = ref.density;
     scene_.radius = ref.radius;
+    scene_.target_body = scenario_.reference_body;
+    scene_.target_mass = ref.mass();
   }
   if (!scenario_.run.has("restart")) place_bodies();
 }

@@ -162,3 +162,25 @@ TEST(Quickstart, ConservesEnergyAndMomentumThroughTheImpact) {
   RecordProperty("momentum_change_over_impactor_momentum", std::to_string(dp / impactor_momentum));
   EXPECT_LT(dp, 1e-3 * impactor_momentum);
 }
+
+TEST(Quickstart, AnalyzePrintsTheBoundFractionOfItsLastSnapshotAsJson) {
+  const auto& q = quickstart();
+  ASSERT_EQ(q.result.exit_code, 0) << q.result.err;
+  const auto r = run_cli({"analyze", (q.out / "snapshot_0005.h5").string(), "--pass", "bound-mass", "--json",
+                          "--threads", "1"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto got = nlohmann::json::parse(r.out);
+  for (const char* key : {"bound_mass", "bound_fraction", "bound_fraction_of_target"})
+    ASSERT_TRUE(got.contains(key) && got[key].is_number()) << key << "\n" << r.out;
+  // 150 km at 3 km/s (8 escape speeds) on a 500 km moon: most of the mass stays (0.868).
+  const double f = got["bound_fraction"].get<double>();
+  EXPECT_GT(f, 0.75);
+  EXPECT_LT(f, 0.95);
+  const auto manifest = nlohmann::json::parse(read_text(q.out / "manifest.json"));
+  const double total = manifest["bodies"][0]["mass"].get<double>() + manifest["bodies"][1]["mass"].get<double>();
+  EXPECT_NEAR(got["bound_mass"].get<double>(), f * total, 1e-9 * total);
+  // The run measured the same state at its end (one node is 3e-4 of the mass; the snapshot's
+  // positions carry a shift, so a marginal node may read differently).
+  const auto run_record = nlohmann::json::parse(read_text(q.out / "analysis" / "bound-mass.json"))["records"].back();
+  EXPECT_NEAR(f, run_record["bound_fraction"].get<double>(), 1e-3);
+}

@@ -58,7 +58,7 @@ TEST(PluginLoader, ObjectsKeepTheirLibraryLoaded) {
   }  // registry and loader are gone; the object made by the plugin is not
   EXPECT_TRUE(library_is_loaded(path));
   sdk::ParticleStore store;
-  const auto values = pass->analyse(store, {}, {});
+  const auto values = pass->analyse(store, {}).values;
   ASSERT_FALSE(values.empty());
   EXPECT_EQ(values[0].value, 1.0);
   pass.reset();

@@ -35,7 +35,7 @@ DiagnosticsSink::DiagnosticsSink(core::Simulation& sim) : sim_(sim) {
   });
   sim_.bus().subscribe<core::AnalysisDone>([this](const core::AnalysisDone& e) {
     if (rows_.empty()) return;
-    for (const auto& v : e.values) {
+    for (const auto& v : e.result.values) {
       const std::string col = e.pass + "." + v.name;
       auto it = std::find(analysis_columns_.begin(), analysis_columns_.end(), col);
       const std::size_t k = static_cast<std::size_t>(it - analysis_columns_.begin());

@@ -74,6 +74,7 @@ Sinks attach_sinks(core::Simulation& sim, const RunContext& context) {
   Sinks s;
   s.snapshots = std::make_unique<SnapshotSink>(sim);
   s.diagnostics = std::make_unique<DiagnosticsSink>(sim);
+  s.analysis = std::make_unique<AnalysisSink>(sim);
   s.progress = std::make_unique<ProgressSink>(sim, context.progress);
   s.manifest = std::make_unique<ManifestSink>(sim, context);
   s.checkpoints = std::make_unique<CheckpointSink>(sim);  // last: sees what the others added

@@ -283,6 +283,18 @@ void write_h5(const fs::path& tmp, const fs::path& final_path, const sdk::Partic
     g.close("cannot close group " + w.at("/Parameters"));
   }
   {
+    Handle g = create_group(file, "Scene", w.at("/Scene"));
+    const std::string where = "group " + w.at("/Scene");
+    attr_double(g, "Spacing", info.scene.spacing, where);
+    attr_double(g, "TotalMass", info.scene.total_mass, where);
+    attr_double(g, "MeanDensity", info.scene.mean_density, where);
+    attr_double(g, "Radius", info.scene.radius, where);
+    attr_double(g, "EndTime", info.scene.end_time, where);
+    attr_double(g, "TargetBody", info.scene.target_body, where);
+    attr_double(g, "TargetMass", info.scene.target_mass, where);
+    g.close("cannot close group " + w.at("/Scene"));
+  }
+  {
     Handle g = create_group(file, "Code", w.at("/Code"));
     attr_string(g, "Code", "Ejecta", "group " + w.at("/Code"));
     attr_string(g, "Version", info.code_version, "group " + w.at("/Code"));

@@ -60,6 +60,7 @@ SnapshotSink::SnapshotSink(core::Simulation& sim) : sim_(sim) {
     info.index = e.index;
     info.code_version = code_version();
     info.scenario_yaml = sim_.scenario().resolved_yaml;
+    info.scene = sim_.scene();
     fit_box(sim_.store(), info);
     write_snapshot(sim_.output_dir() / name, sim_.store(), info);
     // Keep the series in index order; a restart may rewrite an index.

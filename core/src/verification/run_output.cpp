@@ -85,6 +85,7 @@ Snapshot read_snapshot_h5(const fs::path& file) {
     Handle header = make(H5Gopen2(f, "Header", H5P_DEFAULT), H5Gclose, "cannot open group " + w.at("/Header"));
     const std::string where = "group " + w.at("/Header");
     s.time = read_doubles_attr(header, "Time", 1, where)[0];
+    if (H5Aexists(header, "Step") > 0) s.step = static_cast<std::int64_t>(read_doubles_attr(header, "Step", 1, where)[0]);
     const std::vector<double> shift = read_doubles_attr(header, "Shift", 3, where);
     std::string group_name;
     for (const char* g : {"PartType0", "PartType1"})
@@ -124,6 +125,21 @@ Snapshot read_snapshot_h5(const fs::path& file) {
     s.potential = read_rows<double>(g, group_name, "Potentials", n, 1, w);
     s.id = read_rows<std::int64_t>(g, group_name, "ParticleIDs", n, 1, w);
     s.body = read_rows<std::int64_t>(g, group_name, "BodyIDs", n, 1, w);
+    s.material = read_rows<std::int64_t>(g, group_name, "MaterialIDs", n, 1, w);
+    s.bound = read_rows<std::int64_t>(g, group_name, "BoundFlags", n, 1, w);
+  }
+  if (link_exists(f, "Scene")) {
+    Handle scene = make(H5Gopen2(f, "Scene", H5P_DEFAULT), H5Gclose, "cannot open group " + w.at("/Scene"));
+    const std::string where = "group " + w.at("/Scene");
+    auto one = [&](const char* name) { return read_doubles_attr(scene, name, 1, where)[0]; };
+    s.has_scene = true;
+    s.spacing = one("Spacing");
+    s.total_mass = one("TotalMass");
+    s.mean_density = one("MeanDensity");
+    s.radius = one("Radius");
+    s.end_time = one("EndTime");
+    s.target_body = static_cast<int>(one("TargetBody"));
+    s.target_mass = one("TargetMass");
   }
   return s;
 }

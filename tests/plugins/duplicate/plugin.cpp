@@ -6,7 +6,7 @@ namespace {
 using namespace ejecta::sdk;
 class Nothing final : public Analysis {
  public:
-  std::vector<AnalysisValue> analyse(const ParticleStore&, const StepInfo&, const SceneInfo&) override { return {}; }
+  AnalysisResult analyse(ParticleStore&, const AnalysisContext&) override { return {}; }
 };
 void register_all(Registrar& r) {
   r.add<Analysis>("test-duplicate-only", "1.0.0", "Registered before the duplicate", ParameterSchema{},

@@ -16,12 +16,15 @@ class ConstantStep final : public TimestepCriterion {
 
 class CountCalls final : public Analysis {
  public:
-  std::vector<AnalysisValue> analyse(const ParticleStore& store, const StepInfo& step, const SceneInfo&) override {
+  AnalysisResult analyse(ParticleStore& store, const AnalysisContext& context) override {
     ++calls_;
-    return {{"calls", static_cast<double>(calls_), dim::none},
-            {"step", static_cast<double>(step.step), dim::none},
-            {"particles", static_cast<double>(store.size()), dim::none}};
+    return {{{"calls", static_cast<double>(calls_), dim::none},
+             {"step", static_cast<double>(context.step.step), dim::none},
+             {"particles", static_cast<double>(store.size()), dim::none}},
+            {},
+            {}};
   }
+  std::vector<std::string> value_names() const override { return {"calls", "step", "particles"}; }
  private:
   int calls_ = 0;
 };

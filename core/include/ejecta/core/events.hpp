@@ -49,12 +49,12 @@ struct AnalysisDone {
   const Simulation& sim;
   std::string pass;
   sdk::StepInfo step;
-  std::vector<sdk::AnalysisValue> values;
+  sdk::AnalysisResult result;
 };
 struct RunEnded {
   const Simulation& sim;
   sdk::StepInfo step;
-  std::string reason;  // "end_time", "max_steps", or the error
+  std::string reason;  // "end_time", "max_steps", "steady: ...", or the error
   bool ok = true;
 };
 

@@ -81,6 +81,11 @@ struct AnalysisSpec {
   std::string at;  // none, start, end, both
   std::int64_t every_steps = 0;
   double every_time = 0.0;  // 0: not on a time cadence
+  // Stop condition: the run ends when value `stop_when_steady` of this pass changed by less
+  // than steady_tolerance over the last steady_over seconds ("" : none).
+  std::string stop_when_steady;
+  double steady_tolerance = 1e-3, steady_over = 0.0;
+  SourceLocation where;  // of stop_when_steady, for the check against the pass's value names
 };
 
 struct Scenario {
@@ -108,7 +113,7 @@ struct Scenario {
   sdk::Parameters output;    // directory, snapshot_every, diagnostics_every, ...
   std::vector<AnalysisSpec> analyses;
   sdk::UnitTable scene_units;  // t_grav, t_ff of the reference body
-  int reference_body = -1;     // the most massive body
+  int reference_body = -1;     // the impact's target, else the most massive body
   std::string resolved_yaml;   // every default explicit, SI values; loads back to the same
 };
 

@@ -9,7 +9,9 @@
 // version for additions that old plugins do not see. 2.0: Component::check_fields joined the
 // base class's virtual functions (every component's vtable changed) and the Hydro kind.
 // 3.0: Gravity::bind (the softening law from the core), sdk::Softening, the core octree.
-#define EJECTA_ABI_MAJOR 3
+// 4.0: Analysis::analyse takes an AnalysisContext and returns an AnalysisResult (tables,
+// warnings); begin/save/restore/value_names; SceneInfo names the target body.
+#define EJECTA_ABI_MAJOR 4
 #define EJECTA_ABI_MINOR 0
 
 #define EJECTA_STR2_(x) #x

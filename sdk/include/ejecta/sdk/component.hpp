@@ -13,9 +13,13 @@ namespace ejecta::sdk {
 struct SceneInfo {
   double spacing = 0.0;       // smallest initial node spacing of any body [m]
   double total_mass = 0.0;    // [kg]
-  double mean_density = 0.0;  // of the reference body (largest mass) [kg m^-3]
-  double radius = 0.0;        // of the reference body [m]
+  double mean_density = 0.0;  // of the target body (below) [kg m^-3]
+  double radius = 0.0;        // of the target body [m]
   double end_time = 0.0;      // [s]
+  // The target: the impact's target, else the most massive body. Its index is the value of
+  // the particle field "body" (BodyIDs) of its nodes; -1 when the scene has no bodies.
+  int target_body = -1;
+  double target_mass = 0.0;   // [kg]
   Domain domain;              // open space unless the scenario declares a periodic box
 };
 

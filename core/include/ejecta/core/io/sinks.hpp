@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ejecta/core/events.hpp"
+#include "ejecta/core/io/analysis_output.hpp"
 #include "ejecta/core/io/snapshot.hpp"
 
 namespace ejecta::core {
@@ -48,6 +49,18 @@ class DiagnosticsSink {
   double last_flush_ = -1e300;
 };
 
+// <output>/analysis/<pass>.json, .csv and table files (analysis_output.hpp) on AnalysisDone;
+// the records travel in checkpoints, so a continued run's files hold the whole run.
+class AnalysisSink {
+ public:
+  explicit AnalysisSink(core::Simulation& sim);
+ private:
+  AnalysisOutput& output(const std::string& pass);
+  core::Simulation& sim_;
+  std::vector<std::unique_ptr<AnalysisOutput>> outputs_;
+  std::vector<std::string> passes_;
+};
+
 // checkpoint_SSSSSSSS.h5 on CheckpointDue, keeping the latest `checkpoint_keep`.
 class CheckpointSink {
  public:
@@ -83,6 +96,7 @@ class ManifestSink {
 struct Sinks {
   std::unique_ptr<SnapshotSink> snapshots;
   std::unique_ptr<DiagnosticsSink> diagnostics;
+  std::unique_ptr<AnalysisSink> analysis;
   std::unique_ptr<CheckpointSink> checkpoints;
   std::unique_ptr<ProgressSink> progress;
   std::unique_ptr<ManifestSink> manifest;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "ejecta/sdk/component.hpp"
 #include "ejecta/sdk/particles.hpp"
 
 namespace ejecta::io {
@@ -20,6 +21,9 @@ struct SnapshotInfo {
   // Added to positions when they are written, so that Coordinates lie in [0, box_size]^3 as
   // SWIFT/GADGET readers (yt) assume; recorded as the Header attribute "Shift" [m].
   double shift[3] = {0.0, 0.0, 0.0};
+  // The run's scene facts (target body and mass, spacing, ...), written to the group /Scene so
+  // that `ejecta analyze` tells passes what the run told them.
+  sdk::SceneInfo scene;
 };
 
 // The snapshot group that holds the store's particles, chosen by what they are, as SWIFT does:
@@ -32,7 +36,8 @@ std::string particle_group(const sdk::ParticleStore& store);
 // Writes `h5_path` (atomically) and its XDMF sidecar (same stem, .xmf).
 // Layout: /Header (GADGET attributes: NumPart_ThisFile, NumPart_Total, NumPart_Total_HighWord,
 // MassTable, Time, Redshift, BoxSize, Shift, NumFilesPerSnapshot, Dimension, Flag_*), /Units,
-// /RuntimePars, /Policy, /Parameters, /Code, and /<particle_group(store)>/<output_name> for every
+// /RuntimePars, /Policy, /Parameters, /Code, /Scene (attributes Spacing, TotalMass, MeanDensity,
+// Radius, EndTime, TargetBody, TargetMass; SI), and /<particle_group(store)>/<output_name> for every
 // field of the store that has an output name. Each dataset carries SWIFT-style unit attributes.
 // Coordinates are the positions plus info.shift. The output names "SmoothingLength", "Density",
 // "InternalEnergy" and "Potential" are reserved for hard links that yt 4.1 reads (see

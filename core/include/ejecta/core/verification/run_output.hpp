@@ -22,7 +22,13 @@ struct Snapshot {
   std::vector<double> mass;                               // Masses (always present)
   std::vector<double> density, pressure, internal_energy, sound_speed, smoothing_length;
   std::vector<double> potential;  // Potentials [J/kg] (runs with gravity)
-  std::vector<std::int64_t> id, body;  // ParticleIDs, BodyIDs
+  std::vector<std::int64_t> id, body, material;  // ParticleIDs, BodyIDs, MaterialIDs
+  std::vector<std::int64_t> bound;                // BoundFlags (analysis bound-mass)
+  // The run's scene (/Scene; has_scene false for snapshots written before it existed).
+  bool has_scene = false;
+  double spacing = 0, total_mass = 0, mean_density = 0, radius = 0, end_time = 0, target_mass = 0;
+  int target_body = -1;
+  std::int64_t step = 0;  // Header attribute Step
 };
 
 // The run's snapshot_NNNN.h5 files ordered by NNNN. Throws sdk::InputError when the folder does

@@ -1,0 +1,76 @@
+#include "bound_mass.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "ejecta/sdk/constants.hpp"
+#include "ejecta/sdk/fields.hpp"
+#include "ejecta/sdk/format.hpp"
+#include "pass_common.hpp"
+
+namespace ejecta::plugins::analysis {
+
+namespace field = sdk::field;
+
+sdk::ParameterSchema BoundMass::schema() {
+  sdk::ParameterSchema s;
+  s.choice("method", {"seed", "iterated"},
+           "seed: one pass in the frame of the lowest-potential particle (the seed's method); iterated: "
+           "recompute the potential and the frame from the bound set until it stops changing")
+      .def(std::string{"seed"});
+  s.integer("max_iterations", "Largest number of recomputations of the iterated method").def(std::int64_t{50}).min(1);
+  add_potential_parameters(s);
+  return s;
+}
+
+BoundMass::BoundMass(const sdk::Parameters& p) {
+  options_ = potential_options(p);
+  options_.iterate = p.string("method") == "iterated";
+  options_.max_iterations = static_cast<int>(p.integer("max_iterations"));
+}
+
+void BoundMass::declare_fields(sdk::ParticleStore& store) { store.declare(bound_field); }
+
+std::vector<std::string> BoundMass::value_names() const {
+  return {"bound_mass",  "bound_fraction", "bound_fraction_of_target", "target_bound_fraction",
+          "bound_count", "iterations",     "converged",                "seed_bound_fraction"};
+}
+
+std::string BoundMass::approximations() const {
+  return std::string(options_.iterate ? "iterated" : "seed") + " method, potential by tree walk at theta = " +
+         sdk::format_number(options_.theta) + (options_.theta == 0 ? " (direct sum)" : "");
+}
+
+sdk::AnalysisResult BoundMass::analyse(sdk::ParticleStore& store, const sdk::AnalysisContext& context) {
+  const BoundSet s = find_bound(store, options_);
+  const auto flags = store.integer(bound_field.name);
+  for (std::size_t i = 0; i < s.bound.size(); ++i) flags[i] = s.bound[i];
+
+  const auto m = store.real(field::mass.name);
+  double total = 0, target_bound = 0;
+  const bool has_body = store.has(field::body.name) && context.scene.target_body >= 0;
+  const auto body = has_body ? store.integer(field::body.name) : std::span<const std::int64_t>{};
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    total += m[i];
+    if (has_body && s.bound[i] && body[i] == context.scene.target_body) target_bound += m[i];
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double m_target = context.scene.target_mass;
+  sdk::AnalysisResult r;
+  r.values = {
+      {"bound_mass", s.mass, sdk::dim::mass},
+      {"bound_fraction", total > 0 ? s.mass / total : nan, sdk::dim::none},
+      {"bound_fraction_of_target", m_target > 0 ? s.mass / m_target : nan, sdk::dim::none},
+      {"target_bound_fraction", m_target > 0 && has_body ? target_bound / m_target : nan, sdk::dim::none},
+      {"bound_count", static_cast<double>(s.count), sdk::dim::none},
+      {"iterations", static_cast<double>(s.iterations), sdk::dim::none},
+      {"converged", s.converged ? 1.0 : 0.0, sdk::dim::none},
+      {"seed_bound_fraction", total > 0 ? s.seed_mass / total : nan, sdk::dim::none},
+  };
+  if (!s.converged)
+    r.warnings.push_back("the iterated bound set still changed after " + std::to_string(s.iterations) +
+                         " recomputations (max_iterations): the last set is reported");
+  return r;
+}
+
+}  // namespace ejecta::plugins::analysis
