@@ -120,7 +120,7 @@ const std::vector<CoreSection>& core_sections() {
     }
     {
       ParameterSchema p;
-      p.real("end_time", dim::time, "Simulated time at which the run stops (scene units: t_grav, t_ff of the most massive body)")
+      p.real("end_time", dim::time, "Simulated time at which the run stops (scene units: t_grav, t_ff of the target: the impact's, else the most massive body)")
           .required().positive();
       p.integer("max_steps", "The run stops after this many steps").def(std::int64_t{1000000}).min(0);
       p.integer("checkpoint_every", "Steps between checkpoints; 0: none").def(std::int64_t{0}).min(0);

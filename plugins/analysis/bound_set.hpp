@@ -10,8 +10,8 @@
 // from the bound particles' mass, v_ref their centre-of-mass velocity) and the test repeated
 // until the set stops changing. Unbound mass no longer deepens the well (escaping ejecta just
 // outside the remnant add to phi in the seed method), and the frame is the remnant's, not one
-// particle's: the answer can only shrink or stay, typically by a few per cent of the escaping
-// mass.
+// particle's. Removing mass only makes phi shallower, so the answer usually shrinks; the new
+// frame can bind a few particles the first one did not.
 #include <cstdint>
 #include <vector>
 

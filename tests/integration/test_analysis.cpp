@@ -87,7 +87,7 @@ TEST(AnalysisInRuns, EachPassWritesItsFilesAndDiagnosticsColumns) {
   ASSERT_EQ(last.bound.size(), last.size()) << "BoundFlags in the last snapshot";
   for (auto b : last.bound) ASSERT_EQ(b, 1);
   EXPECT_TRUE(last.has_scene);
-  EXPECT_EQ(last.target_body, 0);
+  EXPECT_EQ(last.scene.target_body, 0);
 
   const json cons = read_json(out / "analysis" / "conservation.json");
   EXPECT_LT(std::abs(cons["records"].back()["energy_drift"].get<double>()), 1e-3);

@@ -29,6 +29,8 @@ using ejecta::test::scratch_dir;
 using ejecta::test::shell_quote;
 using ejecta::test::source_path;
 
+using ejecta::test::show;
+
 namespace {
 
 // `cd <source> && EJECTA_PLUGIN_PATH=<plugin_path> ejecta ARGS...`
@@ -37,10 +39,6 @@ CommandResult ejecta(const std::vector<std::string>& args, const std::string& pl
                      " " + shell_quote(EJECTA_CLI);
   for (const auto& a : args) line += " " + shell_quote(a);
   return run_command(line);
-}
-
-std::string show(const CommandResult& r) {
-  return "exit " + std::to_string(r.exit_code) + "\n--- stdout:\n" + r.out + "\n--- stderr:\n" + r.err;
 }
 
 // The cold collapse, shrunk to a few milliseconds: 6 nodes across (136 nodes), 3 steps.

@@ -28,18 +28,12 @@ using ejecta::test::read_text;
 using ejecta::test::run_command;
 using ejecta::test::scratch_dir;
 using ejecta::test::shell_quote;
+using ejecta::test::show;
 
 namespace {
 
 CommandResult ejecta(const std::vector<std::string>& args, const std::string& env = "") {
-  std::string line = "cd " + shell_quote(EJECTA_SOURCE_DIR) + " && EJECTA_PLUGIN_PATH= " + env + " " +
-                     shell_quote(EJECTA_CLI);
-  for (const auto& a : args) line += " " + shell_quote(a);
-  return run_command(line);
-}
-
-std::string show(const CommandResult& r) {
-  return "exit " + std::to_string(r.exit_code) + "\n--- stdout:\n" + r.out + "\n--- stderr:\n" + r.err;
+  return ejecta::test::run_cli_in_source(args, env);
 }
 
 void write_file(const fs::path& path, const std::string& text) {

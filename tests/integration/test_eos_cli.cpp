@@ -28,6 +28,8 @@ using ejecta::test::run_command;
 using ejecta::test::scratch_dir;
 using ejecta::test::shell_quote;
 
+using ejecta::test::show;
+
 namespace {
 
 // `EJECTA_PLUGIN_PATH= [env...] ejecta eos ARGS...`
@@ -35,10 +37,6 @@ CommandResult eos(const std::vector<std::string>& args, const std::string& env =
   std::string line = "EJECTA_PLUGIN_PATH= " + env + (env.empty() ? "" : " ") + shell_quote(EJECTA_CLI) + " eos";
   for (const auto& a : args) line += " " + shell_quote(a);
   return run_command(line);
-}
-
-std::string show(const CommandResult& r) {
-  return "exit " + std::to_string(r.exit_code) + "\n--- stdout:\n" + r.out + "\n--- stderr:\n" + r.err;
 }
 
 json parse_json(const CommandResult& r) {

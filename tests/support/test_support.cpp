@@ -52,6 +52,17 @@ CommandResult run_cli(const std::vector<std::string>& args) {
   return run_command(line);
 }
 
+CommandResult run_cli_in_source(const std::vector<std::string>& args, const std::string& env) {
+  std::string line = "cd " + shell_quote(EJECTA_SOURCE_DIR) + " && EJECTA_PLUGIN_PATH= " + env + " " +
+                     shell_quote(EJECTA_CLI);
+  for (const auto& a : args) line += " " + shell_quote(a);
+  return run_command(line);
+}
+
+std::string show(const CommandResult& r) {
+  return "exit " + std::to_string(r.exit_code) + "\n--- stdout:\n" + r.out + "\n--- stderr:\n" + r.err;
+}
+
 fs::path scratch_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "scratch";

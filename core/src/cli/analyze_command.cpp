@@ -86,17 +86,8 @@ sdk::ParticleStore store_of(const core::verification::Snapshot& s) {
 // The scene the run gave its passes (/Scene); for a snapshot without one, what the particles
 // tell: the total mass, and the most massive body as the target.
 sdk::SceneInfo scene_of(const core::verification::Snapshot& s) {
+  if (s.has_scene) return s.scene;
   sdk::SceneInfo scene;
-  if (s.has_scene) {
-    scene.spacing = s.spacing;
-    scene.total_mass = s.total_mass;
-    scene.mean_density = s.mean_density;
-    scene.radius = s.radius;
-    scene.end_time = s.end_time;
-    scene.target_body = s.target_body;
-    scene.target_mass = s.target_mass;
-    return scene;
-  }
   std::map<std::int64_t, double> body_mass;
   for (std::size_t i = 0; i < s.size(); ++i) {
     scene.total_mass += s.mass[i];

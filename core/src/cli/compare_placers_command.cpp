@@ -103,22 +103,8 @@ std::string fmt_int(std::int64_t v) { return std::to_string(v); }
 
 // The command line as typed, with the program named `ejecta` (no machine-specific path).
 std::string command_line_text(const Args& a) {
-  std::ifstream in("/proc/self/cmdline", std::ios::binary);
-  std::vector<std::string> argv;
-  for (std::string arg; std::getline(in, arg, '\0');) argv.push_back(arg);
-  auto shell_word = [](const std::string& s) {
-    if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=/.,:@%") ==
-                          std::string::npos)
-      return s;
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-  };
+  if (std::string typed = typed_command_line(); !typed.empty()) return typed;
   std::string line = "ejecta";
-  if (argv.size() > 1) {
-    for (std::size_t i = 1; i < argv.size(); ++i) line += " " + shell_word(argv[i]);
-    return line;
-  }
   // No /proc: rebuild it from the parsed options.
   line += " compare-placers " + shell_word(a.scenario);
   if (!a.out.empty()) line += " --out " + shell_word(a.out);

@@ -88,14 +88,6 @@ double parse_value(const std::string& option, const std::string& raw, const sdk:
   return v;
 }
 
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> parts;
-  std::stringstream ss(s);
-  for (std::string p; std::getline(ss, p, sep);) parts.push_back(p);
-  if (!s.empty() && s.back() == sep) parts.emplace_back();
-  return parts;
-}
-
 // "LO:HI:N" -> N values, log-spaced when `log` (then 0 < LO required), evenly spaced otherwise.
 std::vector<double> parse_range(const std::string& option, const std::string& text, const sdk::Dimension& want,
                                 bool log) {

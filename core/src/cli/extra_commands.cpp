@@ -9,6 +9,7 @@ Subcommand add_eos_command(CLI::App&);
 Subcommand add_eos_conformance_command(CLI::App&);
 Subcommand add_verify_command(CLI::App&);
 Subcommand add_compare_placers_command(CLI::App&);
+Subcommand add_sweep_command(CLI::App&);
 Subcommand add_analyze_command(CLI::App&);
 
 std::vector<Subcommand> add_extra_subcommands(CLI::App& app) {
@@ -17,6 +18,7 @@ std::vector<Subcommand> add_extra_subcommands(CLI::App& app) {
   list.push_back(add_eos_conformance_command(app));
   list.push_back(add_verify_command(app));
   list.push_back(add_compare_placers_command(app));
+  list.push_back(add_sweep_command(app));
   list.push_back(add_analyze_command(app));
   return list;
 }

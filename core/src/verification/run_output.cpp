@@ -133,13 +133,13 @@ Snapshot read_snapshot_h5(const fs::path& file) {
     const std::string where = "group " + w.at("/Scene");
     auto one = [&](const char* name) { return read_doubles_attr(scene, name, 1, where)[0]; };
     s.has_scene = true;
-    s.spacing = one("Spacing");
-    s.total_mass = one("TotalMass");
-    s.mean_density = one("MeanDensity");
-    s.radius = one("Radius");
-    s.end_time = one("EndTime");
-    s.target_body = static_cast<int>(one("TargetBody"));
-    s.target_mass = one("TargetMass");
+    s.scene.spacing = one("Spacing");
+    s.scene.total_mass = one("TotalMass");
+    s.scene.mean_density = one("MeanDensity");
+    s.scene.radius = one("Radius");
+    s.scene.end_time = one("EndTime");
+    s.scene.target_body = static_cast<int>(one("TargetBody"));
+    s.scene.target_mass = one("TargetMass");
   }
   return s;
 }

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "ejecta/sdk/component.hpp"
+
 namespace ejecta::core::verification {
 
 // One snapshot's particles (the PartType0 group when it exists, PartType1 otherwise).
@@ -26,8 +28,7 @@ struct Snapshot {
   std::vector<std::int64_t> bound;                // BoundFlags (analysis bound-mass)
   // The run's scene (/Scene; has_scene false for snapshots written before it existed).
   bool has_scene = false;
-  double spacing = 0, total_mass = 0, mean_density = 0, radius = 0, end_time = 0, target_mass = 0;
-  int target_body = -1;
+  sdk::SceneInfo scene;
   std::int64_t step = 0;  // Header attribute Step
 };
 
