@@ -78,12 +78,13 @@ TEST(Scheduler, AnalysisPassesRunOnTheirCadence) {
   const std::size_t calls = csv.column("test-count.calls"), step = csv.column("test-count.step");
   ASSERT_NE(calls, static_cast<std::size_t>(-1)) << read_text(dir / "out" / "diagnostics.csv");
   ASSERT_EQ(csv.rows.size(), 11u);
-  // At the start (step 0), every 2 steps, and at the end (step 10, already due: run twice).
+  // At the start (step 0), every 2 steps, and at the end: step 10 is both, and a pass runs once
+  // per state (a second run would duplicate its record).
   EXPECT_EQ(csv.rows[0][step], "0");
   EXPECT_EQ(csv.rows[1][calls], "");
   EXPECT_EQ(csv.rows[2][step], "2");
   EXPECT_EQ(csv.rows[10][step], "10");
-  EXPECT_EQ(std::stod(csv.rows[10][calls]), 7.0) << "start, steps 2..10, and end";
+  EXPECT_EQ(std::stod(csv.rows[10][calls]), 6.0) << "start and steps 2, 4, ..., 10 (the end)";
 }
 
 TEST(Scheduler, ACriterionVotingZeroStopsTheRunNamingIt) {
