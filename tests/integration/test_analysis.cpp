@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "csv.hpp"
@@ -165,4 +166,25 @@ TEST(AnalysisInRuns, RecordsAndReferencesSurviveARestart) {
     const json rb = read_json(b / "analysis" / (std::string(pass) + ".json"));
     EXPECT_EQ(ra["records"], rb["records"]) << pass << ": the continued run's records are the uninterrupted run's";
   }
+}
+
+TEST(AnalysisInRuns, DiagnosticsRowsCarryOnlyValuesOfTheirOwnStep) {
+  // Rows every 3 steps, the pass every 5: a pass's values go on the row of their own step
+  // (steps 0 and 15) and nowhere else; the others are in analysis/bound-mass.csv only.
+  const fs::path dir = scratch_dir(), out = dir / "out";
+  ASSERT_EQ(run(write_ball(dir), out, {"output.diagnostics_every=3"}).exit_code, 0);
+  const auto diag = verification::read_diagnostics(out / "diagnostics.csv");
+  const auto steps = diag.column("step");
+  const auto frac = diag.column("bound-mass.bound_fraction");
+  const json records = read_json(out / "analysis" / "bound-mass.json")["records"];
+  std::set<std::int64_t> analysed;
+  for (const auto& r : records) analysed.insert(r["step"].get<std::int64_t>());
+  std::size_t filled = 0;
+  for (std::size_t k = 0; k < steps.size(); ++k)
+    if (std::isfinite(frac[k])) {
+      ++filled;
+      EXPECT_TRUE(analysed.count(static_cast<std::int64_t>(steps[k]))) << "row of step " << steps[k];
+    }
+  EXPECT_GE(filled, 2u) << "steps 0 and 15 have both a row and a pass";
+  EXPECT_LT(filled, records.size()) << "steps 5 and 10 have a pass and no row";
 }

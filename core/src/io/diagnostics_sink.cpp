@@ -30,11 +30,13 @@ DiagnosticsSink::DiagnosticsSink(core::Simulation& sim) : sim_(sim) {
       row << ',' << core::format_real(v);
     row << ',' << e.limited_by;
     rows_.push_back(row.str());
+    last_row_step_ = e.step.step;
     analysis_rows_.emplace_back();
     flush(false);
   });
   sim_.bus().subscribe<core::AnalysisDone>([this](const core::AnalysisDone& e) {
-    if (rows_.empty()) return;
+    // A pass that ran on a step without a row (diagnostics_every > 1) is in analysis/PASS.csv only.
+    if (rows_.empty() || e.step.step != last_row_step_) return;
     for (const auto& v : e.result.values) {
       const std::string col = e.pass + "." + v.name;
       auto it = std::find(analysis_columns_.begin(), analysis_columns_.end(), col);
@@ -57,6 +59,7 @@ DiagnosticsSink::DiagnosticsSink(core::Simulation& sim) : sim_(sim) {
         rows_.push_back(line);
         analysis_rows_.emplace_back();
       }
+    if (!rows_.empty()) last_row_step_ = std::stoll(rows_.back().substr(0, rows_.back().find(',')));
     if (auto cols = e.state.texts.find("diagnostics_analysis"); cols != e.state.texts.end()) {
       std::istringstream cin(cols->second);
       std::string line;

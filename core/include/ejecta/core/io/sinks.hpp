@@ -46,6 +46,7 @@ class DiagnosticsSink {
   std::vector<std::string> analysis_columns_;
   std::vector<std::vector<std::pair<std::size_t, double>>> analysis_rows_;  // per row
   std::int64_t every_ = 1;
+  std::int64_t last_row_step_ = -1;  // the step of rows_.back()
   double last_flush_ = -1e300;
 };
 
