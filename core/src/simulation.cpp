@@ -17,6 +17,18 @@
 
 namespace ejecta::core {
 
+namespace {
+// Throws the problems found after loading, quoting `file`'s lines with a caret as the loader does.
+[[noreturn]] void throw_with_source(ProblemList& problems, const std::string& file) {
+  if (std::ifstream in(file, std::ios::binary); in) {
+    std::stringstream text;
+    text << in.rdbuf();
+    problems.add_source(file, text.str());
+  }
+  throw ScenarioError(problems);
+}
+}  // namespace
+
 namespace field = sdk::field;
 
 namespace {
@@ -97,12 +109,7 @@ Simulation::Simulation(Scenario scenario, PluginLoader& loader)
     used_.push_back(used(reg, "analysis", a.pass.name));
   }
   if (!stop_problems.empty()) {
-    if (std::ifstream in(scenario_.source, std::ios::binary); in) {  // quote the lines with a caret
-      std::stringstream text;
-      text << in.rdbuf();
-      stop_problems.add_source(scenario_.source.string(), text.str());
-    }
-    throw ScenarioError(stop_problems);
+    throw_with_source(stop_problems, scenario_.source.string());
   }
   for (const auto& b : scenario_.bodies) {
     placers_.push_back(reg.create<sdk::Placer>(b.placer.name, b.placer.params));
@@ -219,12 +226,7 @@ void Simulation::place_bodies() {
                                            ? "; the placer '" + impactor.placer.name + "' cannot reach a closer count at this size"
                                            : "; remove bodies." + impactor.name + ".nodes_across/count to match it "
                                              "automatically, or raise impact.node_mass_ratio_limit"));
-      if (std::ifstream in(impact->where.file, std::ios::binary); in) {  // quote the line with a caret
-        std::stringstream text;
-        text << in.rdbuf();
-        problems.add_source(impact->where.file, text.str());
-      }
-      throw ScenarioError(problems);
+      throw_with_source(problems, impact->where.file);
     }
   }
   for (std::size_t b = 0; b < scenario_.bodies.size(); ++b) {
