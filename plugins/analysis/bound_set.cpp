@@ -51,12 +51,13 @@ BoundSet find_bound(const sdk::ParticleStore& store, const BoundOptions& o) {
   const auto x = store.vec3(field::position.name);
   const auto v = store.vec3(field::velocity.name);
   const auto m = store.real(field::mass.name);
-  std::vector<double> eps;
+  std::vector<double> fixed;  // a uniform softening, for stores without smoothing lengths
+  std::span<const double> eps;
   if (store.has(field::smoothing_length.name)) {
-    const auto h = store.real(field::smoothing_length.name);
-    eps.assign(h.begin(), h.end());
+    eps = store.real(field::smoothing_length.name);
   } else if (o.softening > 0) {
-    eps.assign(n, o.softening);
+    fixed.assign(n, o.softening);
+    eps = fixed;
   }
   PotentialRequest req{x, m, eps, {}, o.theta, o.G};
   std::vector<double> phi = tree_potential(req);

@@ -49,7 +49,15 @@ std::string table_csv(const sdk::AnalysisTable& t) {
 
 }  // namespace
 
-AnalysisOutput::AnalysisOutput(fs::path dir, std::string pass) : dir_(std::move(dir)), pass_(std::move(pass)) {}
+struct AnalysisOutput::Document {
+  json units = json::object();    // value name -> SI unit, in the order first seen
+  json records = json::array();   // one object per run of the pass
+};
+
+AnalysisOutput::AnalysisOutput(fs::path dir, std::string pass)
+    : dir_(std::move(dir)), pass_(std::move(pass)), doc_(std::make_unique<Document>()) {}
+
+AnalysisOutput::~AnalysisOutput() = default;
 
 namespace {
 
@@ -76,49 +84,41 @@ std::string AnalysisOutput::add(const sdk::StepInfo& step, const sdk::AnalysisRe
   fs::create_directories(dir_, ec);
   if (ec) throw sdk::RuntimeError("cannot create the analysis folder " + dir_.string() + ": " + ec.message());
   for (const auto& v : result.values)
-    if (std::none_of(units_.begin(), units_.end(), [&](const auto& u) { return u.first == v.name; }))
-      units_.emplace_back(v.name, v.dimension.si_unit());
+    if (!doc_->units.contains(v.name)) doc_->units[v.name] = v.dimension.si_unit();
   std::vector<std::string> files;
   for (const auto& t : result.tables) {
-    files.push_back(table_file(pass_, t.name, records_.size()));
+    files.push_back(table_file(pass_, t.name, doc_->records.size()));
     write_text_atomic(dir_ / files.back(), table_csv(t));
   }
-  records_.push_back(make_record(step, result, files).dump());
+  doc_->records.push_back(make_record(step, result, files));
   write();
-  return records_.back();
+  return doc_->records.back().dump();
 }
 
 std::string AnalysisOutput::state_json() const {
-  json units = json::object();
-  for (const auto& [name, unit] : units_) units[name] = unit;
-  json records = json::array();
-  for (const auto& r : records_) records.push_back(json::parse(r));
-  return json{{"pass", pass_}, {"units", units}, {"records", records}}.dump();
+  return json{{"pass", pass_}, {"units", doc_->units}, {"records", doc_->records}}.dump();
 }
 
 void AnalysisOutput::restore(const std::string& text) {
-  const json doc = json::parse(text, nullptr, false);
+  json doc = json::parse(text, nullptr, false);
   if (!doc.is_object() || !doc.contains("records") || !doc["records"].is_array() || !doc.contains("units") ||
       !doc["units"].is_object())
     throw sdk::InputError("the checkpoint's records of analysis pass '" + pass_ + "' are not readable JSON");
-  records_.clear();
-  units_.clear();
-  for (const auto& r : doc["records"]) records_.push_back(r.dump());
-  for (const auto& [name, unit] : doc["units"].items()) units_.emplace_back(name, unit.get<std::string>());
+  doc_->units = std::move(doc["units"]);
+  doc_->records = std::move(doc["records"]);
 }
 
 void AnalysisOutput::write() const {
-  const json doc = json::parse(state_json());
+  const json doc = {{"pass", pass_}, {"units", doc_->units}, {"records", doc_->records}};
   write_text_atomic(dir_ / (pass_ + ".json"), doc.dump(2) + "\n");
-  const json& records = doc["records"];
 
   std::ostringstream csv;
   csv << "step,time";
-  for (const auto& [name, unit] : units_) csv << ',' << name;
+  for (const auto& [name, unit] : doc_->units.items()) csv << ',' << name;
   csv << '\n';
-  for (const auto& r : records) {
+  for (const auto& r : doc_->records) {
     csv << r["step"].get<std::int64_t>() << ',' << (r["time"].is_number() ? cell(r["time"].get<double>()) : "nan");
-    for (const auto& [name, unit] : units_) {
+    for (const auto& [name, unit] : doc_->units.items()) {
       csv << ',';
       if (r.contains(name) && r[name].is_number()) csv << cell(r[name].get<double>());
       else if (r.contains(name)) csv << "nan";

@@ -9,6 +9,7 @@
 // Every file is rewritten atomically after each run, so a reader never sees half of one.
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -22,19 +23,19 @@ std::string analysis_record(const sdk::StepInfo& step, const sdk::AnalysisResult
 class AnalysisOutput {
  public:
   AnalysisOutput(std::filesystem::path dir, std::string pass);
+  ~AnalysisOutput();
   // Records one run of the pass and rewrites the files; returns the run's record as JSON text.
   std::string add(const sdk::StepInfo& step, const sdk::AnalysisResult& result);
   // The whole <pass>.json document (kept in checkpoints, so a continued run appends), and back.
   std::string state_json() const;
   void restore(const std::string& state_json);
-  std::size_t runs() const { return records_.size(); }
 
  private:
+  struct Document;  // the <pass>.json document (units, records), held as JSON
   void write() const;
   std::filesystem::path dir_;
   std::string pass_;
-  std::vector<std::string> records_;                          // JSON text of each run
-  std::vector<std::pair<std::string, std::string>> units_;    // value name -> SI unit, in order
+  std::unique_ptr<Document> doc_;
 };
 
 }  // namespace ejecta::io
