@@ -4,7 +4,9 @@ file(GLOB EJECTA_CORE_SOURCES CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp"
   "${CMAKE_CURRENT_SOURCE_DIR}/src/verification/*.cpp")
 add_library(ejecta_core SHARED ${EJECTA_CORE_SOURCES})
-set_target_properties(ejecta_core PROPERTIES OUTPUT_NAME ejecta_core
+# The installed plugin folder relative to the installed libejecta_core (see PluginLoader).
+file(RELATIVE_PATH EJECTA_PLUGIN_DIR_FROM_LIBDIR "/${CMAKE_INSTALL_LIBDIR}" "/${EJECTA_PLUGIN_INSTALL_DIR}")
+set_target_properties(ejecta_core PROPERTIES OUTPUT_NAME ejecta_core EXPORT_NAME core
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 target_include_directories(ejecta_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
@@ -14,7 +16,8 @@ target_link_libraries(ejecta_core
 target_compile_definitions(ejecta_core PRIVATE
   BOOST_DLL_USE_STD_FS
   EJECTA_PLUGIN_BUILD_DIR="${EJECTA_PLUGIN_BUILD_DIR}"
-  EJECTA_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/${EJECTA_PLUGIN_INSTALL_DIR}"
+  EJECTA_CORE_BUILD_LIBDIR="${CMAKE_BINARY_DIR}/lib"
+  EJECTA_PLUGIN_DIR_FROM_LIBDIR="${EJECTA_PLUGIN_DIR_FROM_LIBDIR}"
   EJECTA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_include_directories(ejecta_core PRIVATE ${Boost_INCLUDE_DIRS})
 
@@ -30,7 +33,7 @@ file(GLOB EJECTA_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/
 add_executable(ejecta ${EJECTA_CLI_SOURCES})
 target_link_libraries(ejecta PRIVATE ejecta_core yaml-cpp spdlog::spdlog CLI11::CLI11
   nlohmann_json::nlohmann_json ejecta_warnings)
-set_target_properties(ejecta PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin"
+set_target_properties(ejecta PROPERTIES EXPORT_NAME ejecta RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin"
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 install(TARGETS ejecta_core EXPORT ejectaTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

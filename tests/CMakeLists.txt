@@ -37,6 +37,9 @@ foreach(_suite unit integration verification)
   endif()
 endforeach()
 
+# Install into a temporary prefix and build plugins out of tree against it (tests/install/).
+add_subdirectory(install)
+
 if(EJECTA_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -424,7 +424,23 @@ ConformanceReport run_eos_conformance(const fs::path& data_file, PluginLoader& l
     c.problems.add({c.file, 1, 1, {}}, "expected a map with keys eos, parameters, reference_states, checks");
     throw ScenarioError(c.problems);
   }
-  check_keys(c, root, "the EOS conformance file", {"eos", "parameters", "units", "reference_states", "grid", "checks"});
+  check_keys(c, root, "the EOS conformance file",
+             {"eos", "plugin_paths", "parameters", "units", "reference_states", "grid", "checks"});
+
+  // plugin_paths: extra plugin folders, relative to the data file, searched first (as in a
+  // scenario), so an out-of-tree EOS's data file finds the EOS's build folder by itself.
+  if (const YAML::Node dirs = root["plugin_paths"]; dirs.IsDefined()) {
+    if (!dirs.IsSequence()) c.error(dirs, "plugin_paths: expected a list of folders, such as [build]");
+    else
+      for (std::size_t i = dirs.size(); i-- > 0;) {
+        if (!dirs[i].IsScalar()) {
+          c.error(dirs[i], "plugin_paths[" + std::to_string(i) + "]: expected a folder name");
+          continue;
+        }
+        const fs::path dir(dirs[i].Scalar());
+        loader.add_search_path(dir.is_absolute() ? dir : data_file.parent_path() / dir, /*front=*/true);
+      }
+  }
 
   // Extra units first (parameters may use them), then the EOS.
   if (const YAML::Node units = root["units"]; units.IsDefined()) {

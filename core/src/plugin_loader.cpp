@@ -1,6 +1,7 @@
 #include "ejecta/core/plugin_loader.hpp"
 
 #include <algorithm>
+#include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 #include <cstdlib>
 #include <fstream>
@@ -37,8 +38,17 @@ PluginLoader::PluginLoader(Registry& registry) : registry_(registry) {
   paths_ = default_search_paths();
 }
 
+fs::path PluginLoader::own_plugin_dir() {
+  std::error_code ec;
+  // The file this code was loaded from: libejecta_core.so (or a program linking it statically).
+  const fs::path core = fs::weakly_canonical(boost::dll::this_line_location(), ec);
+  const fs::path build_lib = fs::weakly_canonical(EJECTA_CORE_BUILD_LIBDIR, ec);
+  if (core.parent_path() == build_lib) return EJECTA_PLUGIN_BUILD_DIR;
+  return core.parent_path() / EJECTA_PLUGIN_DIR_FROM_LIBDIR;
+}
+
 std::vector<fs::path> PluginLoader::default_search_paths() {
-  std::vector<fs::path> paths{EJECTA_PLUGIN_BUILD_DIR, EJECTA_PLUGIN_INSTALL_DIR};
+  std::vector<fs::path> paths{own_plugin_dir()};
   if (const char* env = std::getenv("EJECTA_PLUGIN_PATH")) {
     std::stringstream ss(env);
     std::string item;

@@ -486,6 +486,10 @@ std::vector<std::string> Simulation::approximations() const {
   if (gravity_) add("gravity." + scenario_.gravity->name, *gravity_);
   if (hydro_) add("hydro." + scenario_.hydro->name, *hydro_);
   for (const auto& c : criteria_) add("timestep." + c.name, *c.criterion);
+  for (const auto& m : scenario_.materials)
+    if (m.eos_instance) add("eos." + m.eos.name + " (material " + m.name + ")", *m.eos_instance);
+  for (const auto& a : analyses_)
+    if (a.pass) add("analysis." + a.spec.pass.name, *a.pass);
   return out;
 }
 

@@ -59,6 +59,11 @@ TEST(Quickstart, RunsToTheEndWithEveryOutput) {
   const auto manifest = nlohmann::json::parse(read_text(q.out / "manifest.json"));
   EXPECT_EQ(manifest["status"], "finished");
   EXPECT_EQ(manifest["end"]["reason"], "end_time");
+  // Every component's approximations are named, the EOS and the analysis passes' too (LESSONS).
+  const std::string approximations = manifest["approximations"].dump();
+  for (const char* part : {"gravity.octree: ", "eos.tillotson (material ice): preset ice", "(no tension)",
+                           "analysis.bound-mass: "})
+    EXPECT_NE(approximations.find(part), std::string::npos) << part << " in " << approximations;
   // The manifest records what the initial conditions made: nodes, node masses, the match.
   ASSERT_EQ(manifest["bodies"].size(), 2u);
   EXPECT_EQ(manifest["bodies"][0]["name"], "target");

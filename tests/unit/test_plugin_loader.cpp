@@ -137,10 +137,10 @@ TEST(PluginLoader, SearchPathComesFromTheEnvironment) {
   ::setenv("EJECTA_PLUGIN_PATH", "/tmp/a-plugin-dir:/tmp/another", 1);
   const auto paths = core::PluginLoader::default_search_paths();
   ::unsetenv("EJECTA_PLUGIN_PATH");
-  ASSERT_EQ(paths.size(), 4u);
-  EXPECT_EQ(paths[0], fs::path(EJECTA_PLUGIN_BUILD_DIR));
-  EXPECT_EQ(paths[2], fs::path("/tmp/a-plugin-dir"));
-  EXPECT_EQ(paths[3], fs::path("/tmp/another"));
+  ASSERT_EQ(paths.size(), 3u);
+  EXPECT_EQ(paths[0], fs::path(EJECTA_PLUGIN_BUILD_DIR)) << "the build tree's core searches the build tree's plugins";
+  EXPECT_EQ(paths[1], fs::path("/tmp/a-plugin-dir"));
+  EXPECT_EQ(paths[2], fs::path("/tmp/another"));
 }
 
 TEST(Registry, UnknownNameListsTheKnownOnesWithASuggestion) {

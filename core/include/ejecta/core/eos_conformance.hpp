@@ -6,6 +6,7 @@
 //
 // Data file:
 //   eos: tillotson                       # component name (kind eos)
+//   plugin_paths: [build]                # optional: plugin folders, relative to this file
 //   parameters: {preset: ice}            # its parameters, validated against its schema
 //   units: {u_cv: 3.04e6 J/kg}           # optional: extra units for the values below
 //   reference_states:                    # optional

@@ -27,9 +27,13 @@ class PluginLoader {
  public:
   explicit PluginLoader(Registry& registry);
 
-  // Search path, in order: the build tree's plugin folder, the install prefix's, then each
-  // entry of $EJECTA_PLUGIN_PATH (':'-separated). A scenario's plugin_paths are added by
-  // add_search_path (they come first, so a scene can override an installed plugin).
+  // Search path, in order: this ejecta's own plugin folder, then each entry of
+  // $EJECTA_PLUGIN_PATH (':'-separated). A scenario's plugin_paths are added by add_search_path
+  // (they come first, so a scene can override an installed plugin). The own folder is found
+  // from where libejecta_core.so was loaded: the build tree's plugin folder when it is the build
+  // tree's library, else <libdir>/ejecta/plugins beside it, so an installed tree can be moved
+  // (and an installed ejecta never picks up a build tree's plugins).
+  static std::filesystem::path own_plugin_dir();
   static std::vector<std::filesystem::path> default_search_paths();
   void add_search_path(const std::filesystem::path& dir, bool front = false);
   void set_search_paths(std::vector<std::filesystem::path> dirs) { paths_ = std::move(dirs); }
