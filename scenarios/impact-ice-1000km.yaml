@@ -6,8 +6,8 @@
 # starts touching the target, 3 degrees off the axis (impact.offset_angle) to break the lattice
 # symmetry; the run is in the centre-of-momentum frame.
 #
-# As written it runs at a test resolution (16 nodes across the target: ~3,000 nodes, with a
-# ~25-node impactor) in about a minute:
+# As written it runs at a test resolution (16 nodes across the target: 3,012 nodes, with a
+# 24-node impactor) in about 20 s on 2 cores, most of it the target's settling:
 #   ejecta run scenarios/impact-ice-1000km.yaml
 # At the seed's resolution (60 across: ~160,000 target nodes, ~1,300 impactor nodes):
 #   ejecta run scenarios/impact-ice-1000km.yaml --set bodies.target.nodes_across=60 --set run.end_time="2 t_grav"

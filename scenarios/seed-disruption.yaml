@@ -8,7 +8,7 @@
 # 4 t_grav; t_grav = (G rho)^-1/2 = 4,000 s of the target). The speed sweep of docs/results.md:
 #   ejecta sweep scenarios/seed-disruption.yaml --vary impact.speed=6km/s,8km/s,10km/s,13km/s,16km/s,20km/s,25km/s
 # and at a finer resolution with --set bodies.target.nodes_across=24 (the seed: 60, ~160,000
-# nodes). As written: 16 nodes across the target (~3,000 nodes; the impactor ~25), about a
+# nodes). As written: 16 nodes across the target (3,012 nodes; the impactor 24), about a
 # minute on one core.
 schema_version: 1
 materials:

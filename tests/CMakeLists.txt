@@ -29,7 +29,7 @@ foreach(_suite unit integration verification)
     target_link_libraries(ejecta_${_suite}_tests PRIVATE ejecta_core yaml-cpp hdf5::hdf5
       spdlog::spdlog nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main ejecta_hot_flags)
     target_compile_definitions(ejecta_${_suite}_tests PRIVATE ${EJECTA_TEST_DEFINES} BOOST_DLL_USE_STD_FS)
-    add_dependencies(ejecta_${_suite}_tests ejecta ejecta_test_plugins)
+    add_dependencies(ejecta_${_suite}_tests ejecta ejecta_plugins ejecta_test_plugins)
     gtest_discover_tests(ejecta_${_suite}_tests
       WORKING_DIRECTORY "${CMAKE_BINARY_DIR}"
       PROPERTIES LABELS ${_suite} ENVIRONMENT "EJECTA_PLUGIN_PATH="

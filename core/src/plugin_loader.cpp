@@ -34,6 +34,17 @@ std::string abi_text(std::uint32_t major, std::uint32_t minor) {
 
 }  // namespace
 
+bool fingerprint_compatible(std::string_view theirs, std::uint32_t their_minor, std::string_view ours,
+                            std::uint32_t our_minor) {
+  if (theirs == ours) return true;
+  // "compiler|stdlib[|asan]|sdk-HASH": the build part must always agree. The SDK hash must agree
+  // only at the same ABI version: a plugin built for an older minor version was compiled against
+  // older (compatible) headers, whose hash differs by construction; at the same version a
+  // different hash means the SDK changed without a version bump, which is refused.
+  auto build_part = [](std::string_view f) { return f.substr(0, f.rfind("|sdk-")); };
+  return their_minor < our_minor && build_part(theirs) == build_part(ours);
+}
+
 PluginLoader::PluginLoader(Registry& registry) : registry_(registry) {
   paths_ = default_search_paths();
 }
@@ -142,7 +153,7 @@ std::shared_ptr<const LoadedLibrary> PluginLoader::load(const fs::path& library_
                           std::to_string(sizeof(EjectaPluginEntryV1)) + ": rebuild the plugin");
   const std::string theirs = entry->fingerprint ? entry->fingerprint : "";
   const std::string ours = EJECTA_BUILD_FINGERPRINT;
-  if (theirs != ours)
+  if (!fingerprint_compatible(theirs, entry->abi_minor, ours, EJECTA_ABI_MINOR))
     throw sdk::InputError("plugin library '" + path.string() + "' was built with fingerprint '" +
                           theirs + "', but this ejecta was built with '" + ours +
                           "': rebuild the plugin against this ejecta's SDK with the same compiler");

@@ -67,7 +67,8 @@ void IdealGasEos::evaluate(std::span<const double> density, std::span<const doub
   const double ggm1 = options_.gamma * gm1;
   bool all_finite = true;
   for (std::size_t i = 0; i < n; ++i) {
-    all_finite &= std::isfinite(rho[i]) & std::isfinite(u[i]);
+    all_finite &= std::isfinite(rho[i]);  // not &&: no branch, so the loop vectorises
+    all_finite &= std::isfinite(u[i]);
     // Clamp rho < 0 and u < 0 to 0 (see the header); written with max so the loop vectorises.
     const double r = std::max(rho[i], 0.0);
     const double e = std::max(u[i], 0.0);

@@ -409,7 +409,8 @@ void TillotsonEos::evaluate(std::span<const double> density, std::span<const dou
   double* __restrict c = sound_speed.data();
   bool all_finite = true;
   for (std::size_t i = 0; i < n; ++i) {
-    all_finite &= std::isfinite(rho[i]) & std::isfinite(u[i]);
+    all_finite &= std::isfinite(rho[i]);  // not &&: no branch, so the loop vectorises
+    all_finite &= std::isfinite(u[i]);
     const PointResult r = evaluate_point(k, rho[i], u[i]);
     p[i] = r.p;
     c[i] = std::sqrt(std::max(r.c2_raw, k.c2_floor));

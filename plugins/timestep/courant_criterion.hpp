@@ -28,7 +28,8 @@ class CourantCriterion final : public sdk::TimestepCriterion {
   // Throws sdk::InputError when the store lacks smoothing_length or signal_speed (no hydro).
   void check_fields(const sdk::ParticleStore& store) const override;
   void setup(sdk::ParticleStore& store, const sdk::SceneInfo& scene) override;
-  // Particles with v_sig = 0 (no neighbour, or a body at rest before the first hydro pass) do
+  // Particles with v_sig = 0 (before the first hydro pass, or a cold ideal gas: the hydro's
+  // v_sig starts at the particle's own c_s, so a particle without neighbours still votes h/c_s) do
   // not vote; +infinity when none does (the scheduler's "no vote", never 0).
   // A signal speed that is NaN, infinite or negative, or a voting particle whose smoothing
   // length is not finite and > 0, is an error, not a vote: throws sdk::RuntimeError naming the

@@ -14,7 +14,8 @@ sdk::ParameterSchema GravityDensityCriterion::schema() {
   sdk::ParameterSchema s;
   s.real("fraction", sdk::dim::none, "dt = fraction * (G rho)^-1/2 (seed A1)").def(0.1).positive().max(10.0);
   s.choice("density_from", {"scene", "maximum", "mean"},
-           "Which density is rho: the most massive body's mean density at the start (scene), or the largest "
+           "Which density is rho: the target's mean density at the start (scene; the impact's target, else the "
+           "most massive body), or the largest "
            "(maximum) or mass-weighted mean (mean) particle density now (needs hydro's density field)")
       .def(std::string("scene"));
   s.real("density", sdk::dim::density, "A fixed rho; overrides density_from").positive();

@@ -13,7 +13,8 @@
 namespace ejecta::plugins::timestep {
 
 enum class DensitySource {
-  scene,    // the mean density of the most massive body at the start (SceneInfo::mean_density)
+  scene,    // the target's mean density at the start (SceneInfo::mean_density: the impact's
+            // target, else the most massive body)
   maximum,  // the largest particle density now (field "density"; conservative)
   mean,     // the mass-weighted mean particle density now (field "density")
 };

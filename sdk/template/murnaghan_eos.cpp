@@ -111,7 +111,8 @@ void MurnaghanEos::evaluate(std::span<const double> density, std::span<const dou
   const double exponent = options_.n, floor = options_.min_pressure;
   bool all_finite = true;
   for (std::size_t i = 0; i < n; ++i) {
-    all_finite &= std::isfinite(rho[i]) & std::isfinite(u[i]);
+    all_finite &= std::isfinite(rho[i]);  // not &&: no branch, so the loop vectorises
+    all_finite &= std::isfinite(u[i]);
     const double eta = std::max(rho[i], 0.0) * inv_rho0;
     const double eta_n1 = std::pow(eta, exponent - 1.0);       // (rho/rho0)^(n-1)
     p[i] = std::max(k_over_n * (eta_n1 * eta - 1.0), floor);  // P = K0/n (eta^n - 1), floored

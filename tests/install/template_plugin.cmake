@@ -43,6 +43,9 @@ expect_in("bound mass" "${bound}" "bound_fraction")
 
 # Installed beside ejecta's own plugins, it is found without EJECTA_PLUGIN_PATH.
 run("install the template" COMMAND ${CMAKE_COMMAND} --install "${src}/build" --prefix "${PREFIX}")
+# Installed, it still finds libejecta_core by itself (RUNPATH), for tools that open it directly.
+file(READ_ELF "${PREFIX}/lib/ejecta/plugins/libejecta-eos-murnaghan.so" RUNPATH runpath)
+expect_in("installed RUNPATH" "${runpath}" "$ORIGIN/../.." "${PREFIX}/lib")
 run("ejecta plugins after install" COMMAND "${EJECTA}" plugins ENV EJECTA_PLUGIN_PATH= OUTPUT out)
 expect_in("ejecta plugins after install" "${out}" "${PREFIX}/lib/ejecta/plugins/libejecta-eos-murnaghan.so"
           "eos.murnaghan")

@@ -154,3 +154,15 @@ TEST(Registry, UnknownNameListsTheKnownOnesWithASuggestion) {
     EXPECT_STREQ(e.what(), "unknown analysis 'test-cuont'; did you mean 'test-count'? (known: test-count)");
   }
 }
+
+TEST(PluginLoader, OlderMinorAbiMayDifferOnlyInTheSdkHash) {
+  const std::string ours = "gcc-12|libstdc++-cxx11abi1|sdk-1111111111111111";
+  // Same ABI version: every part must agree (an SDK change without a version bump is refused).
+  EXPECT_TRUE(core::fingerprint_compatible(ours, 3, ours, 3));
+  EXPECT_FALSE(core::fingerprint_compatible("gcc-12|libstdc++-cxx11abi1|sdk-2222222222222222", 3, ours, 3));
+  // An older minor version was built against older headers: only the SDK hash may differ.
+  EXPECT_TRUE(core::fingerprint_compatible("gcc-12|libstdc++-cxx11abi1|sdk-2222222222222222", 2, ours, 3));
+  EXPECT_FALSE(core::fingerprint_compatible("gcc-13|libstdc++-cxx11abi1|sdk-2222222222222222", 2, ours, 3));
+  EXPECT_FALSE(core::fingerprint_compatible("gcc-12|libstdc++-cxx11abi1|asan|sdk-2222222222222222", 2, ours, 3));
+  EXPECT_FALSE(core::fingerprint_compatible("gcc-12|libstdc++-cxx11abi0|sdk-1111111111111111", 2, ours, 3));
+}

@@ -184,6 +184,7 @@ int plugins_command(bool as_json, const std::string& manifest_for) {
       continue;
     }
     std::cout << "  plugin " << lib["plugin"].get<std::string>() << " " << lib["version"].get<std::string>() << "\n";
+    if (lib["components"].empty()) std::cout << "  (no components)\n";
     for (const auto& c : lib["components"])
       std::printf("  %-28s %-8s %s\n", (c["kind"].get<std::string>() + "." + c["name"].get<std::string>()).c_str(),
                   c["version"].get<std::string>().c_str(), c["doc"].get<std::string>().c_str());

@@ -2,6 +2,7 @@
 // Finds plugin libraries on the search path, reads their manifests, and loads a library only
 // when a scene names one of its components. Loading checks the ABI version and the build
 // fingerprint before any plugin code runs, and refuses a mismatch with both sides printed.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -22,6 +23,11 @@ struct PluginManifest {
   std::vector<ManifestComponent> components;
   bool from_file = false;  // false: no (fresh) manifest, the library must be loaded to know
 };
+
+// Whether a plugin's build fingerprint ("compiler|stdlib[|asan]|sdk-HASH") is acceptable: equal
+// to ours, or, for a plugin built for an older minor ABI version, equal but for the SDK hash.
+bool fingerprint_compatible(std::string_view theirs, std::uint32_t their_minor, std::string_view ours,
+                            std::uint32_t our_minor);
 
 class PluginLoader {
  public:

@@ -16,10 +16,9 @@
 //
 // Remap. The placer fills the uniform sphere; its nodes have equal masses M/N, so the fraction of
 // them inside r0 is (r0/R)^3. Moving each node radially to the r with M(<r)/M = (r0/R)^3 keeps
-// that fraction and gives the nodes the profile's mass distribution (the seed's initial-condition
-// generator remaps nodes to a density profile the same way: "This pressure profile can then be
-// inverted ... to yield a density profile that can be used for initial SPH node placement",
-// after eq. A3). In closed form:
+// that fraction and gives the nodes the profile's mass distribution. (The seed says only that the
+// A3 profile "can then be inverted ... to yield a density profile that can be used for initial
+// SPH node placement"; how nodes follow it is not stated, and this equal-mass remap is ours.) In closed form:
 //   power-law  r = R (r0/R)^(3/(3 - n))
 //   plummer    with x = r0/R and S = R^2/(R^2 + a^2): s = S x^2 = r^2/(r^2 + a^2), so
 //              r = a sqrt(s / (1 - s))

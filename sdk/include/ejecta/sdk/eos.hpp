@@ -23,7 +23,7 @@ class EJECTA_API Eos : public Component {
   virtual double reference_density() const = 0;
   // Which branch of the EOS a state falls in ("compressed", "expanded", "hybrid", ...), for
   // `ejecta eos` and conformance checks; "" for an EOS with a single branch.
-  virtual std::string regime(double density, double internal_energy) const { return {}; }
+  virtual std::string regime(double /*density*/, double /*internal_energy*/) const { return {}; }
 
   // Convenience for one state (not for hot loops).
   void evaluate_one(double density, double internal_energy, double& pressure, double& sound_speed) const {
