@@ -96,8 +96,31 @@ Scenario load_scenario(const fs::path& file, const ScenarioOptions& options, Plu
   return s;
 }
 
+namespace {
+Scenario load_scenario_text_unguarded(const std::string& text, const std::string& display_name,
+                                      const ScenarioOptions& options, PluginLoader& loader);
+}  // namespace
+
+// yaml-cpp throws from conversions the validation does not expect of valid YAML (a key that is a
+// list, `? [a, b]`, found by the fuzzer): reported like any other problem, at the node's place.
 Scenario load_scenario_text(const std::string& text, const std::string& display_name,
                             const ScenarioOptions& options, PluginLoader& loader) {
+  try {
+    return load_scenario_text_unguarded(text, display_name, options, loader);
+  } catch (const YAML::Exception& e) {
+    ProblemList problems;
+    problems.add_source(display_name, text);
+    const int line = e.mark.is_null() ? 1 : e.mark.line + 1, column = e.mark.is_null() ? 1 : e.mark.column + 1;
+    problems.add({display_name, line, column, {}},
+                 "cannot read this as a scenario (" + e.msg +
+                     "): keys are plain words, values numbers, words, lists or maps");
+    throw ScenarioError(problems);
+  }
+}
+
+namespace {
+Scenario load_scenario_text_unguarded(const std::string& text, const std::string& display_name,
+                                      const ScenarioOptions& options, PluginLoader& loader) {
   Ctx c;
   c.file = display_name;
   c.loader = &loader;
@@ -610,5 +633,6 @@ Scenario load_scenario_text(const std::string& text, const std::string& display_
                     em.c_str() + "\n";
   return s;
 }
+}  // namespace
 
 }  // namespace ejecta::core

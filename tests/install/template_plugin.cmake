@@ -37,7 +37,8 @@ foreach(_f resolved.yaml manifest.json diagnostics.csv analysis/bound-mass.json 
   endif()
 endforeach()
 file(READ "${WORK_DIR}/water-world/manifest.json" manifest)
-expect_in("run manifest" "${manifest}" "libejecta-eos-murnaghan.so" "\"murnaghan\"" "no tension")
+expect_in("run manifest" "${manifest}" "\"status\": \"finished\"" "libejecta-eos-murnaghan.so" "\"murnaghan\""
+          "eos.murnaghan (material water): cold (P independent of u); no tension")
 file(READ "${WORK_DIR}/water-world/analysis/bound-mass.json" bound)
 expect_in("bound mass" "${bound}" "bound_fraction")
 

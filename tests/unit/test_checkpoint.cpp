@@ -9,6 +9,7 @@
 
 #include "ejecta/core/io/checkpoint.hpp"
 #include "ejecta/core/io/snapshot.hpp"
+#include "ejecta/core/verification/run_output.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/fields.hpp"
 #include "ejecta/sdk/particles.hpp"
@@ -329,4 +330,62 @@ TEST(IoCheckpoint, LeavesHdf5ErrorPrintingAsItFoundIt) {
   H5Eget_auto2(H5E_DEFAULT, &after, &after_data);
   EXPECT_EQ(after, func);
   EXPECT_EQ(after_data, data);
+}
+
+namespace {
+
+// A store whose masses are one distinctive value, so the data can be found in the file's bytes.
+constexpr double kMarker = 1234.5678901234567;
+sdk::ParticleStore marked_store() {
+  sdk::ParticleStore s;
+  s.declare(sdk::field::position);
+  s.declare(sdk::field::mass);
+  s.resize(64);
+  auto m = s.real("mass");
+  for (std::size_t i = 0; i < m.size(); ++i) m[i] = kMarker;
+  return s;
+}
+
+// Flips one bit of the first 8-byte run that holds kMarker; false if none was found.
+bool flip_a_data_bit(const fs::path& file) {
+  std::string bytes = ejecta::test::read_text(file);
+  char pattern[sizeof kMarker];
+  std::memcpy(pattern, &kMarker, sizeof kMarker);
+  const auto at = bytes.find(std::string(pattern, sizeof pattern));
+  if (at == std::string::npos) return false;
+  bytes[at + 3] = static_cast<char>(bytes[at + 3] ^ 0x10);
+  std::ofstream(file, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return true;
+}
+
+}  // namespace
+
+// Particle data carries HDF5's Fletcher32 checksum: one flipped bit in the data (which HDF5's own
+// metadata checksums do not cover) is refused as a damaged file, never read back as a number.
+TEST(IoCheckpoint, AFlippedBitInTheDataIsRefusedByTheChecksum) {
+  const fs::path dir = scratch_dir();
+  const fs::path file = dir / "c.h5";
+  ejecta::io::write_checkpoint(file, marked_store(), make_state());
+  {
+    sdk::ParticleStore back;
+    ejecta::io::read_checkpoint(file, back);  // intact: reads
+    EXPECT_EQ(back.real("mass")[5], kMarker);
+  }
+  ASSERT_TRUE(flip_a_data_bit(file));
+  sdk::ParticleStore back;
+  const std::string msg = message_of([&] { ejecta::io::read_checkpoint(file, back); });
+  EXPECT_NE(msg.find("dataset '/Fields/mass'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("the file is damaged"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("Fletcher32"), std::string::npos) << msg;
+}
+
+TEST(IoSnapshotDamage, AFlippedBitInTheDataIsRefusedWhenTheSnapshotIsRead) {
+  const fs::path dir = scratch_dir();
+  const fs::path file = dir / "snapshot_0000.h5";
+  ejecta::io::write_snapshot(file, marked_store(), {});
+  EXPECT_EQ(ejecta::core::verification::read_snapshot(file).mass[7], kMarker);
+  ASSERT_TRUE(flip_a_data_bit(file));
+  const std::string msg = message_of([&] { ejecta::core::verification::read_snapshot(file); });
+  EXPECT_NE(msg.find("cannot read dataset '/PartType1/Masses' in '" + file.string() + "'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("the file is damaged"), std::string::npos) << msg;
 }

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <omp.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -293,6 +294,10 @@ int main(int argc, char** argv) {
   } catch (const sdk::RuntimeError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kRuntimeFailure;
+  } catch (const YAML::Exception& e) {
+    // A YAML input the loaders did not convert into a located problem: still the user's input.
+    std::cerr << "error: cannot read the input: " << e.what() << "\n";
+    return kBadInput;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kRuntimeFailure;

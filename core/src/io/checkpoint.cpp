@@ -224,9 +224,10 @@ void write_fields(hid_t file, const sdk::ParticleStore& store, const Where& w) {
     const bool integer = spec.type == sdk::FieldType::integer;
     const int c = sdk::components(spec.type);
     Handle space = make_space(field_dims(spec.type, n), where);
+    Handle dcpl = checksummed_dataset(field_dims(spec.type, n), where);
     Handle dset = make(H5Dcreate2(g, link_name(spec.name).c_str(),
                                   integer ? H5T_STD_I64LE : H5T_IEEE_F64LE, space, H5P_DEFAULT,
-                                  H5P_DEFAULT, H5P_DEFAULT),
+                                  dcpl, H5P_DEFAULT),
                        H5Dclose, "cannot create " + where);
     if (n > 0) {
       if (integer) {
@@ -366,7 +367,7 @@ void read_field_values(hid_t fields, const FieldEntry& e, sdk::ParticleStore& st
   if (n == 0) return;
   Handle dset = make(H5Dopen2(fields, e.link.c_str(), H5P_DEFAULT), H5Dclose, "cannot open " + where);
   if (e.spec.type == sdk::FieldType::integer) {
-    check(H5Dread(dset, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT,
+    check_read(H5Dread(dset, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT,
                   store.integer(e.spec.name).data()),
           "cannot read " + where);
     return;
@@ -378,7 +379,7 @@ void read_field_values(hid_t fields, const FieldEntry& e, sdk::ParticleStore& st
                     "cannot create memory dataspace for " + where);
   for (int k = 0; k < c; ++k) {
     select_row(space, k, n, c > 1, where);
-    check(H5Dread(dset, H5T_NATIVE_DOUBLE, mem, space, H5P_DEFAULT,
+    check_read(H5Dread(dset, H5T_NATIVE_DOUBLE, mem, space, H5P_DEFAULT,
                   store.component(e.spec.name, k).data()),
           "cannot read component " + std::to_string(k) + " of " + where);
   }
@@ -430,7 +431,7 @@ CheckpointState read_state(hid_t file, const fs::path& path, const Where& w) {
       const std::size_t size = H5Tget_size(type);
       if (*length > size) corrupt(path, where + " is shorter than its 'length'");
       std::string buf(size, '\0');
-      check(H5Dread(dset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()), "cannot read " + where);
+      check_read(H5Dread(dset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()), "cannot read " + where);
       buf.resize(static_cast<std::size_t>(*length));
       state.texts[*key] = std::move(buf);
     }

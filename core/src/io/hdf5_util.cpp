@@ -1,5 +1,7 @@
 #include "hdf5_util.hpp"
 
+#include <algorithm>
+
 #include "ejecta/sdk/error.hpp"
 
 namespace ejecta::io::h5 {
@@ -24,6 +26,10 @@ void check(herr_t status, const std::string& what) {
   if (status < 0) fail(what);
 }
 
+void check_read(herr_t status, const std::string& what) {
+  if (status < 0) throw sdk::InputError(what + " (HDF5: " + h5_detail() + "): the file is damaged");
+}
+
 Handle make(hid_t id, Handle::Closer closer, const std::string& what) {
   if (id < 0) fail(what);
   return Handle(id, closer);
@@ -33,6 +39,26 @@ Handle make_space(const std::vector<hsize_t>& dims, const std::string& what) {
   if (dims.empty()) return make(H5Screate(H5S_SCALAR), H5Sclose, "cannot create dataspace for " + what);
   return make(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose,
               "cannot create dataspace for " + what);
+}
+
+Handle checksummed_dataset(const std::vector<hsize_t>& dims, const std::string& what) {
+  Handle dcpl = make(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "cannot create dataset properties for " + what);
+  if (dims.empty() || std::find(dims.begin(), dims.end(), hsize_t{0}) != dims.end()) return dcpl;
+  // The whole dataset, halving its longest side until a chunk holds at most 2^20 values
+  // (HDF5 limits a chunk to 4 GB; smaller chunks also bound the reader's memory).
+  std::vector<hsize_t> chunk = dims;
+  auto values = [&] {
+    hsize_t v = 1;
+    for (auto d : chunk) v *= d;
+    return v;
+  };
+  while (values() > (hsize_t{1} << 20)) {
+    auto longest = std::max_element(chunk.begin(), chunk.end());
+    *longest = (*longest + 1) / 2;
+  }
+  check(H5Pset_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data()), "cannot chunk " + what);
+  check(H5Pset_fletcher32(dcpl), "cannot add a checksum to " + what);
+  return dcpl;
 }
 
 Handle create_file(const std::filesystem::path& tmp, const std::string& what) {

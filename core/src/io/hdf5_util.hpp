@@ -24,6 +24,11 @@ std::string h5_detail();
 // For calls that return a negative herr_t on failure.
 void check(herr_t status, const std::string& what);
 
+// For reading data from a file the user gave: a failure there means the file is damaged (a
+// checksum mismatch, a chunk cut short), which is bad input rather than our failure, so it
+// throws sdk::InputError "<what> (HDF5: <detail>): the file is damaged".
+void check_read(herr_t status, const std::string& what);
+
 // Owns an HDF5 id and closes it with the matching H5?close, so that no id leaks when an error
 // throws (the files are opened with H5F_CLOSE_SEMI: a leaked id would make closing fail).
 class Handle {
@@ -91,6 +96,12 @@ struct Where {
 
 // A dataspace of the given shape; scalar when dims is empty.
 Handle make_space(const std::vector<hsize_t>& dims, const std::string& what);
+
+// A dataset creation property list for particle data: chunked (at most 2^20 values a chunk)
+// with HDF5's Fletcher32 checksum, so that a damaged file is refused when it is read ("data
+// error detected by Fletcher32 checksum") instead of handing back wrong numbers. h5py, yt and
+// ParaView read such datasets transparently. An empty dataset cannot be chunked: contiguous.
+Handle checksummed_dataset(const std::vector<hsize_t>& dims, const std::string& what);
 
 // Creates a new HDF5 file at `tmp` in the 1.8 object format at least (dense attribute storage,
 // compact groups), closing with H5F_CLOSE_SEMI so that an object left open shows up as an error

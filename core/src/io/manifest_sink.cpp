@@ -56,6 +56,11 @@ void ManifestSink::write(const std::string& status, const core::RunEnded* end) c
   j["components"] = json::array();
   for (const auto& c : sim_.used_components())
     j["components"].push_back({{"kind", c.kind}, {"name", c.name}, {"version", c.version}, {"library", c.library}});
+  // Every plugin library the process loaded: a scene loads only those whose components it
+  // names (a Sod tube loads no gravity library, an N-body run no EOS).
+  j["libraries"] = json::array();
+  for (const auto& lib : sim_.loader().loaded())
+    j["libraries"].push_back({{"path", lib->path.string()}, {"plugin", lib->plugin_name}, {"version", lib->plugin_version}});
   j["fields"] = json::array();
   for (const auto& f : sim_.store().fields())
     j["fields"].push_back({{"name", f.name}, {"dataset", f.output_name},

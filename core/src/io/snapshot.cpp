@@ -174,9 +174,10 @@ void write_field(hid_t group, const std::string& group_name, const sdk::Particle
   Handle space = make_space(dims, "dataset " + where);
 
   const bool integer = spec.type == sdk::FieldType::integer;
+  Handle dcpl = checksummed_dataset(dims, "dataset " + where);
   Handle dset = make(H5Dcreate2(group, spec.output_name.c_str(),
                                 integer ? H5T_STD_I64LE : H5T_IEEE_F64LE, space, H5P_DEFAULT,
-                                H5P_DEFAULT, H5P_DEFAULT),
+                                dcpl, H5P_DEFAULT),
                      H5Dclose, "cannot create dataset " + where);
   if (n > 0) {
     if (integer) {

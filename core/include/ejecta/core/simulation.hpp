@@ -57,6 +57,9 @@ class Simulation {
   const std::vector<NamedCriterion>& criteria() const { return criteria_; }
   std::vector<ScheduledAnalysis>& analyses() { return analyses_; }
   const std::vector<UsedComponent>& used_components() const { return used_; }
+  // The plugin libraries this process has loaded ("model only what a scene requires": only those
+  // whose components the scene names), for the manifest.
+  const PluginLoader& loader() const { return loader_; }
   std::vector<std::string> approximations() const;
 
   // Fills the store from the bodies' placements (equal node masses within a body), after
