@@ -47,7 +47,8 @@ std::string threshold_label(double k) { return general(k) + "x"; }
 
 json params_json(const sdk::Parameters& p) {
   json o = json::object();
-  for (const auto& [k, v] : p.values())
+  for (const auto& entry : p.values()) {
+    const std::string& k = entry.first;  // not a structured binding: clang 14 cannot capture one
     std::visit(
         [&](const auto& x) {
           using T = std::decay_t<decltype(x)>;
@@ -55,7 +56,8 @@ json params_json(const sdk::Parameters& p) {
           else if constexpr (std::is_same_v<T, Eigen::Vector3d>) o[k] = json::array({x[0], x[1], x[2]});
           else o[k] = x;
         },
-        v);
+        entry.second);
+  }
   return o;
 }
 
