@@ -1,7 +1,7 @@
 # libFuzzer targets (clang only; the `fuzz` preset): the scenario loader and the snapshot and
 # checkpoint readers. Each links libejecta_core, which the preset compiles with
 # -fsanitize=fuzzer-no-link (coverage for libFuzzer) and ASan + UBSan. tests/fuzz/README.md says
-# how to run them; .ci/run runs each for a bounded time.
+# how to run them.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "EJECTA_BUILD_FUZZERS needs clang (libFuzzer): cmake --preset fuzz")
 endif()
