@@ -20,6 +20,7 @@ namespace {
 constexpr double inf = std::numeric_limits<double>::infinity();
 
 std::string num(double v) {
+  if (std::isnan(v)) return "nan";  // not "-nan": the sign of a NaN means nothing
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
@@ -69,31 +70,113 @@ Scheduler::Vote Scheduler::choose_dt(const sdk::StepInfo& now) const {
   return best;
 }
 
-void Scheduler::check_finite(const sdk::StepInfo& now) const {
-  const auto& store = sim_.store();
-  const auto ids = store.integer(field::id.name);
-  for (const char* name : {field::position.name.c_str(), field::velocity.name.c_str(), field::acceleration.name.c_str()}) {
-    const auto f = store.vec3(name);
-    for (std::size_t i = 0; i < f.n; ++i)
-      if (!std::isfinite(f.x[i]) || !std::isfinite(f.y[i]) || !std::isfinite(f.z[i])) {
-        std::ostringstream msg;
-        msg << "non-finite " << name << " of particle " << ids[i] << " (index " << i << ") at step " << now.step
-            << ", t = " << num(now.time) << " s: (" << f.x[i] << ", " << f.y[i] << ", " << f.z[i]
-            << "); the last good snapshot is kept";
-        throw sdk::RuntimeError(msg.str());
+void Scheduler::bind_guard() {
+  auto& store = sim_.store();
+  GuardFields g;
+  g.n = store.size();
+  g.id = store.integer(field::id.name).data();
+  g.mass = store.real(field::mass.name).data();
+  int k = 0;
+  for (const std::string* name : {&field::position.name, &field::velocity.name, &field::acceleration.name}) {
+    const auto f = store.vec3(*name);
+    g.vec[k++] = f.x, g.vec[k++] = f.y, g.vec[k++] = f.z;
+  }
+  if (sdk::Hydro* hydro = sim_.hydro()) {
+    // Where a hydro solver runs, density (evolved or summed) and smoothing length are its state
+    // and must stay positive; the SPH floors (rho_min = m / h_max^3, h <= h_max) keep them so,
+    // so a zero or negative value means something upstream broke.
+    if (store.has(field::density.name)) g.density = store.real(field::density.name).data();
+    if (store.has(field::smoothing_length.name)) g.smoothing_length = store.real(field::smoothing_length.name).data();
+    for (const auto& e : hydro->evolved_fields())
+      if (e.value != field::density.name || !g.density) {
+        g.evolved.push_back(store.real(e.value).data());
+        g.evolved_names.push_back(e.value);
       }
   }
-  if (sdk::Hydro* hydro = sim_.hydro())
-    for (const auto& e : hydro->evolved_fields()) {
-      const auto f = store.real(e.value);
-      for (std::size_t i = 0; i < f.size(); ++i)
-        if (!std::isfinite(f[i])) {
-          std::ostringstream msg;
-          msg << "non-finite " << e.value << " of particle " << ids[i] << " (index " << i << ") at step " << now.step
-              << ", t = " << num(now.time) << " s: " << f[i] << "; the last good snapshot is kept";
-          throw sdk::RuntimeError(msg.str());
-        }
+  guard_ = std::move(g);
+}
+
+void Scheduler::check_state(const sdk::StepInfo& now) const {
+  PhaseTimer timer(sim_.timings(), "guard");
+  const GuardFields& g = guard_;
+  const std::size_t n = g.n;
+  const double *x = g.vec[0], *y = g.vec[1], *z = g.vec[2], *vx = g.vec[3], *vy = g.vec[4], *vz = g.vec[5],
+               *ax = g.vec[6], *ay = g.vec[7], *az = g.vec[8], *m = g.mass;
+  // Density and smoothing length must be > 0 (a hydro with only one of the two: it is tested
+  // twice). Without hydro the positivity tests fall on the mass with a floor of -inf, so they
+  // add nothing to m >= 0. The first evolved scalar (u) joins the same pass.
+  const double* rho = g.density ? g.density : g.smoothing_length;
+  const double* h = g.smoothing_length ? g.smoothing_length : g.density;
+  const double positive_floor = rho ? 0.0 : -inf;
+  if (!rho) rho = h = m;
+  const double* u = g.evolved.empty() ? m : g.evolved.front();
+  // 0 * v is 0 for every finite v and NaN for an infinite or NaN one, so one sum per particle
+  // tests every field for finiteness without a branch (a sum of the values themselves could
+  // overflow); NaN fails every comparison, so `f == 0` and `v > 0` are false for it. The count is
+  // a double because the loop then vectorises at the baseline x86-64 level (SSE2 has no 64-bit
+  // integer compare). One pass over the arrays; threads only for large scenes, where the pass
+  // costs more than a fork and join.
+  double bad = 0;
+#pragma omp parallel for schedule(static) reduction(+ : bad) if (n >= 16384)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double f = 0.0 * x[i] + 0.0 * y[i] + 0.0 * z[i] + 0.0 * vx[i] + 0.0 * vy[i] + 0.0 * vz[i] + 0.0 * ax[i] +
+                     0.0 * ay[i] + 0.0 * az[i] + 0.0 * m[i] + 0.0 * rho[i] + 0.0 * h[i] + 0.0 * u[i];
+    bad += ((f == 0.0) & (m[i] >= 0.0) & (rho[i] > positive_floor) & (h[i] > positive_floor)) ? 0.0 : 1.0;
+  }
+  for (std::size_t k = 1; k < g.evolved.size(); ++k) {  // a hydro with more evolved scalars
+    const double* e = g.evolved[k];
+#pragma omp parallel for schedule(static) reduction(+ : bad) if (n >= 16384)
+    for (std::size_t i = 0; i < n; ++i) bad += 0.0 * e[i] == 0.0 ? 0.0 : 1.0;
+  }
+  if (bad > 0) report_bad_state(now);
+}
+
+void Scheduler::report_bad_state(const sdk::StepInfo& now) const {
+  // Off the hot path: find the first bad particle and name its first bad field, in the order
+  // mass, position, velocity, acceleration, density, evolved scalars, smoothing length (a bad
+  // mass or density makes the smoothing length bad too, so the cause comes first).
+  const GuardFields& g = guard_;
+  const auto& store = sim_.store();
+  auto finite = [](double v) { return std::isfinite(v); };
+  for (std::size_t i = 0; i < g.n; ++i) {
+    std::string name, kind, value, rule;
+    auto scalar = [&](const std::string& field_name, double v, bool ok, const char* must) {
+      if (!name.empty() || (ok && finite(v))) return;
+      name = field_name;
+      kind = finite(v) ? "non-physical" : "non-finite";
+      value = num(v) + " " + store.spec(field_name).dimension.si_unit();
+      if (finite(v)) rule = must;
+    };
+    scalar(field::mass.name, g.mass[i], g.mass[i] >= 0.0, " (a mass must be >= 0)");
+    for (int k = 0; k < 3 && name.empty(); ++k) {
+      const double a = g.vec[3 * k][i], b = g.vec[3 * k + 1][i], c = g.vec[3 * k + 2][i];
+      if (finite(a) && finite(b) && finite(c)) continue;
+      name = k == 0 ? field::position.name : k == 1 ? field::velocity.name : field::acceleration.name;
+      kind = "non-finite";
+      value = "(" + num(a) + ", " + num(b) + ", " + num(c) + ") " + store.spec(name).dimension.si_unit();
     }
+    if (g.density) scalar(field::density.name, g.density[i], g.density[i] > 0.0, " (a density must be > 0)");
+    for (std::size_t e = 0; e < g.evolved.size(); ++e) scalar(g.evolved_names[e], g.evolved[e][i], true, "");
+    if (g.smoothing_length)
+      scalar(field::smoothing_length.name, g.smoothing_length[i], g.smoothing_length[i] > 0.0,
+             " (a smoothing length must be > 0)");
+    if (name.empty()) continue;
+    std::ostringstream msg;
+    msg << kind << " " << name << " of particle " << g.id[i] << " (index " << i << ") at step " << now.step
+        << ", t = " << num(now.time) << " s: " << value << rule << "; the run stops here; ";
+    if (snapshot_index_ == 0) {
+      msg << "no snapshot was written before it";
+    } else {
+      char file[40];
+      std::snprintf(file, sizeof file, "snapshot_%04lld.h5", static_cast<long long>(snapshot_index_ - 1));
+      msg << "the last good snapshot, " << file << " (step " << last_snapshot_step_;
+      if (last_snapshot_time_ >= 0) msg << ", t = " << num(last_snapshot_time_) << " s";
+      msg << "), is kept";
+    }
+    throw sdk::RuntimeError(msg.str());
+  }
+  throw sdk::RuntimeError("the state check failed at step " + std::to_string(now.step) +
+                          " but no bad value was found again (a race on the particle arrays?)");
 }
 
 io::CheckpointState Scheduler::state(const sdk::StepInfo& now) const {
@@ -104,6 +187,7 @@ io::CheckpointState Scheduler::state(const sdk::StepInfo& now) const {
   st.integers["snapshot_index"] = snapshot_index_;
   st.integers["snapshot_tick"] = snapshot_tick_;
   st.integers["last_snapshot_step"] = last_snapshot_step_;
+  st.reals["last_snapshot_time"] = last_snapshot_time_;
   for (std::size_t a = 0; a < analysis_ticks_.size(); ++a) {
     const std::string key = std::to_string(a);
     st.integers["analysis_tick." + key] = analysis_ticks_[a];
@@ -130,6 +214,7 @@ void Scheduler::write_snapshot(const sdk::StepInfo& now) {
   sim_.bus().publish(SnapshotDue{sim_, now, snapshot_index_});
   ++snapshot_index_;
   last_snapshot_step_ = now.step;
+  last_snapshot_time_ = now.time;
 }
 
 void Scheduler::write_checkpoint(const sdk::StepInfo& now) {
@@ -189,8 +274,23 @@ std::string Scheduler::run_analyses(const sdk::StepInfo& now, bool at_start, boo
 }
 
 RunResult Scheduler::run(const std::optional<fs::path>& restart) {
-  auto& store = sim_.store();
   sdk::StepInfo now;
+  try {
+    return run_steps(restart, now);
+  } catch (const sdk::RuntimeError& e) {
+    // The sinks hear how the run ended before the error goes on up: diagnostics.csv is flushed
+    // with every good step, the manifest says "failed" and why, the progress line ends. The
+    // snapshots on disk are those written before the failing step, each checked by the guard.
+    try {
+      sim_.bus().publish(RunEnded{sim_, now, e.what(), false});
+    } catch (...) {  // a sink that cannot write now must not hide the error itself
+    }
+    throw;
+  }
+}
+
+RunResult Scheduler::run_steps(const std::optional<fs::path>& restart, sdk::StepInfo& now) {
+  auto& store = sim_.store();
   if (restart) {
     io::CheckpointState st;
     {
@@ -201,6 +301,7 @@ RunResult Scheduler::run(const std::optional<fs::path>& restart) {
     snapshot_index_ = st.integers.at("snapshot_index");
     snapshot_tick_ = st.integers.at("snapshot_tick");
     last_snapshot_step_ = st.integers.at("last_snapshot_step");
+    if (auto it = st.reals.find("last_snapshot_time"); it != st.reals.end()) last_snapshot_time_ = it->second;
     for (std::size_t a = 0; a < analysis_ticks_.size(); ++a) {
       const std::string key = std::to_string(a);
       if (auto it = st.integers.find("analysis_tick." + key); it != st.integers.end()) analysis_ticks_[a] = it->second;
@@ -228,17 +329,20 @@ RunResult Scheduler::run(const std::optional<fs::path>& restart) {
       scene.target_body = static_cast<int>(it->second);
     sim_.restore_scene(scene);  // end_time stays the scenario's: a continuation may extend it
     sim_.setup_components();
+    bind_guard();
     // The checkpoint holds the accelerations of its step: nothing is recomputed, so the
     // continued run is bit for bit the run that was not interrupted.
     sim_.bus().publish(Restored{sim_, st});
+    check_state(now);  // a checkpoint is written after the guard; this catches a damaged one
     sim_.bus().publish(RunStarted{sim_, true});
     sdk::log::info("restarted from " + restart->string() + " at step " + std::to_string(now.step) +
                    ", t = " + num(now.time) + " s");
   } else {
     sim_.build_initial_conditions();
     sim_.setup_components();
+    bind_guard();
     sim_.compute_rates(now);
-    check_finite(now);
+    check_state(now);  // before the first snapshot: a bad initial state writes none
     sim_.bus().publish(RunStarted{sim_, false});
     const Totals t0 = sim_.totals();
     sim_.bus().publish(StepEnded{sim_, now, "", t0, 0.0});
@@ -381,7 +485,7 @@ RunResult Scheduler::run(const std::optional<fs::path>& restart) {
       if (hydro) hydro->constrain(store);
     }
     now = next;
-    check_finite(now);
+    check_state(now);  // before the step's diagnostics, analyses, snapshot and checkpoint
     const Totals totals = sim_.totals();
     sim_.bus().publish(StepEnded{sim_, now, vote.by, totals,
                                  std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count()});

@@ -3,10 +3,14 @@
 // criteria (the winner is logged), clipped to land exactly on output times and end_time;
 // analysis passes on their cadence (those due at the end run before the last snapshot, so it
 // carries their fields); snapshots and checkpoints; stop at end_time, max_steps, or when a
-// pass's stop_when_steady value has settled.
+// pass's stop_when_steady value has settled. After the initial conditions and after every step,
+// a guard checks the state (check_state) and stops the run, naming the particle, field, step,
+// time, value and the last good snapshot, on a non-finite or non-physical value.
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "ejecta/core/simulation.hpp"
 
@@ -20,7 +24,9 @@ struct RunResult {
 class Scheduler {
  public:
   explicit Scheduler(Simulation& sim);
-  // Runs from the initial conditions, or from `restart` (a checkpoint) when given.
+  // Runs from the initial conditions, or from `restart` (a checkpoint) when given. A failure
+  // (sdk::RuntimeError: the guard, a criterion, a component) is published as RunEnded with
+  // ok = false, so that the sinks flush and the manifest says why, and then rethrown.
   RunResult run(const std::optional<std::filesystem::path>& restart = std::nullopt);
   // Velocity damping dv/dt = -v / tau, applied after each closing kick as v *= exp(-dt/tau):
   // the settling runs of bodies.NAME.relax. 0 (the default): none.
@@ -31,6 +37,8 @@ class Scheduler {
     double dt;
     std::string by;
   };
+  // The time loop; `now` follows the state, so that run() can tell the sinks where it failed.
+  RunResult run_steps(const std::optional<std::filesystem::path>& restart, sdk::StepInfo& now);
   Vote choose_dt(const sdk::StepInfo& now) const;
   void write_snapshot(const sdk::StepInfo& now);
   void write_checkpoint(const sdk::StepInfo& now);
@@ -38,7 +46,25 @@ class Scheduler {
   // whose every_steps / every_time falls due. Returns the reason to stop ("" to go on) when a
   // pass's stop_when_steady value has been steady over its interval.
   std::string run_analyses(const sdk::StepInfo& now, bool at_start, bool at_end, bool cadence);
-  void check_finite(const sdk::StepInfo& now) const;
+  // The per-step guard's view of the store: raw pointers, resolved once per run by bind_guard()
+  // (the store's layout does not change inside run()), so check_state() allocates nothing.
+  struct GuardFields {
+    std::size_t n = 0;
+    const std::int64_t* id = nullptr;
+    const double* mass = nullptr;
+    const double* vec[9] = {};                 // position, velocity, acceleration: x, y, z each
+    const double* density = nullptr;           // with hydro: must be > 0
+    const double* smoothing_length = nullptr;  // with hydro: must be > 0
+    std::vector<const double*> evolved;        // the hydro's other evolved scalars (u): finite
+    std::vector<std::string> evolved_names;
+  };
+  void bind_guard();
+  // One pass over the fields: positions, velocities, accelerations, evolved scalars finite; mass
+  // >= 0; with hydro, density and smoothing length finite and > 0. Throws sdk::RuntimeError
+  // naming the first bad particle (index and id), the field, the step, the time, the value and
+  // the last good snapshot (every snapshot is written after this check, so all on disk passed it).
+  void check_state(const sdk::StepInfo& now) const;
+  [[noreturn]] void report_bad_state(const sdk::StepInfo& now) const;
   io::CheckpointState state(const sdk::StepInfo& now) const;
 
   Simulation& sim_;
@@ -47,6 +73,8 @@ class Scheduler {
   std::int64_t snapshot_index_ = 0;     // next snapshot file number
   std::int64_t snapshot_tick_ = 1;      // next snapshot time is tick * snapshot_every
   std::int64_t last_snapshot_step_ = -1;
+  double last_snapshot_time_ = -1;      // < 0: unknown (a restart from an older checkpoint)
+  GuardFields guard_;
   std::vector<std::int64_t> analysis_ticks_;  // per pass: next every_time tick
   // Per pass with stop_when_steady: (time, value) of its recent runs, back to one at least
   // steady_over old.
