@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include <ejecta/sdk/error.hpp>
+#include <ejecta/sdk/format.hpp>
 #include <ejecta/sdk/units.hpp>
 
 namespace murnaghan {
@@ -13,11 +13,8 @@ namespace {
 
 constexpr const char* kLabel = "eos.murnaghan";
 
-std::string format_real(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+// Numbers in messages as every component writes them (six significant digits).
+std::string format_real(double v) { return ejecta::sdk::format_number(v); }
 
 // Tait's water (Cole 1948, "Underwater Explosions", ch. 2): P = B [(rho/rho0)^n - 1] with
 // B = 304.7 MPa and n = 7.15, which is the Murnaghan form with K0 = n B.
