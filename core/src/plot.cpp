@@ -71,9 +71,14 @@ for s in series:
     if s["linestyle"]:
         kw["linestyle"] = s["linestyle"]
     if s["markers"]:
-        kw["marker"] = "o"
-        kw["markersize"] = 3
-    ax.plot(values(s["x"]), values(s["y"]), label=lit(s["label"]) if s["label"] else "_nolegend_", **kw)
+        kw["marker"] = s["marker"] or "o"
+        kw["markersize"] = s["marker_size"] or 3
+    lines = ax.plot(values(s["x"]), values(s["y"]), label=lit(s["label"]) if s["label"] else "_nolegend_", **kw)
+    for k, text in enumerate(s["point_labels"]):
+        x, y = values(s["x"])[k], values(s["y"])[k]
+        if text and math.isfinite(x) and math.isfinite(y):
+            ax.annotate(lit(text), (x, y), xytext=(6, 3 if k % 2 == 0 else -9), textcoords="offset points",
+                        fontsize="small", color=lines[0].get_color())
 
 def set_scale(setter, kind, linthresh):
     if kind == "log":
@@ -203,8 +208,12 @@ void write_line_plot(const fs::path& png, const PlotSpec& spec) {
     if (s.x.size() != s.y.size())
       throw sdk::InputError("plot '" + spec.title + "': series '" + s.label + "' has " + std::to_string(s.x.size()) +
                             " x values and " + std::to_string(s.y.size()) + " y values");
+    if (!s.point_labels.empty() && s.point_labels.size() != s.x.size())
+      throw sdk::InputError("plot '" + spec.title + "': series '" + s.label + "' has " + std::to_string(s.x.size()) +
+                            " points and " + std::to_string(s.point_labels.size()) + " point labels");
     series.push_back({{"label", s.label}, {"x", s.x}, {"y", s.y}, {"markers", s.markers},
-                      {"linestyle", s.linestyle}, {"color", s.color}});  // NaN -> null
+                      {"linestyle", s.linestyle}, {"color", s.color}, {"marker", s.marker},
+                      {"marker_size", s.marker_size}, {"point_labels", s.point_labels}});  // NaN -> null
   }
   auto linthresh = [&](double given, bool for_y) { return given > 0 ? given : auto_linthresh(spec.series, for_y); };
   const json doc{{"title", spec.title},

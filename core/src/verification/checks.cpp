@@ -292,6 +292,28 @@ CheckResult sedov(const fs::path& dir, PluginLoader& loader, const Settings& s) 
   r.metrics.push_back(info("shock_radius", measured.radius));
   r.metrics.push_back(info("shock_radius_exact", expected));
   r.metrics.push_back(info("bin_width", w));
+  // The density against the self-similar profile (ideal gas only: the profile is a gamma law's),
+  // as the L1 norm over the sphere of l1_radius R_exact: each particle's error weighted by its
+  // volume m / rho, so that the compressed shell (where most of the mass, and so most of the
+  // particles, sits) counts by the space it fills.
+  if (m.eos.name == "ideal-gas") {
+    const double gamma = m.eos.params.real("gamma");
+    if (gamma > 1.0 && gamma < 2.0) {
+      const SedovProfile profile(gamma);
+      const double r_max = s["l1_radius"] * expected;
+      double sum = 0.0, volume = 0.0;
+      std::size_t n = 0;
+      for (std::size_t i = 0; i < snap.size(); ++i) {
+        if (!(radius[i] < r_max) || !(snap.density[i] > 0.0)) continue;
+        const double v = snap.mass[i] / snap.density[i];
+        sum += v * std::abs(snap.density[i] - b.density * profile.density_ratio(radius[i] / expected));
+        volume += v;
+        ++n;
+      }
+      r.metrics.push_back(thresholded(s, "density_l1", volume > 0.0 ? sum / volume : kInf));
+      r.metrics.push_back(info("particles_compared", static_cast<double>(n)));
+    }
+  }
   return r;
 }
 
@@ -773,7 +795,11 @@ const std::vector<VerificationProblem>& verification_problems() {
        {{"shock_radius_rel_error", 0.03, true, "|R - R_exact| / R_exact"},
         {"energy_drift", 5e-4, true, "max |e_tot - e_tot[0]| / |e_tot[0]| (diagnostics.csv)"},
         {"bin_width", 0.0, false, "radial bin width [m]; 0: the initial spacing (V/N)^(1/3)"},
-        {"xi0", kSedovXi0Gamma5Over3, false, "Sedov constant (1.15167: gamma = 5/3, 3D)"}}},
+        {"xi0", kSedovXi0Gamma5Over3, false, "Sedov constant (1.15167: gamma = 5/3, 3D)"},
+        {"density_l1", kInf, true,
+         "sum V_i |rho_i - rho_exact(r_i)| / sum V_i [kg/m^3], V_i = m_i / rho_i, against the self-similar profile, "
+         "over the particles within l1_radius R_exact (ideal gas, 1 < gamma < 2; for information unless given)"},
+        {"l1_radius", 1.5, false, "density_l1 compares the particles within this many R_exact of the centre"}}},
       {"static",
        "A body at rest stays at rest: max |v| / max c_s in the last snapshot",
        {{"max_speed_over_sound_speed", 1e-12, true, "max |v| / max c_s"},

@@ -19,6 +19,88 @@ double sedov_shock_radius(double energy, double density, double time, double xi0
   return xi0 * std::pow(energy * time * time / density, 0.2);
 }
 
+SedovProfile::SedovProfile(double gamma) : gamma_(gamma) {
+  if (!(gamma > 1.0) || !(gamma < 2.0))
+    throw sdk::InputError("Sedov profile: the closed-form solution needs 1 < gamma < 2, got gamma = " +
+                          format_real(gamma));
+  const double g = gamma;
+  a_ = 5.0 * (g + 1.0) / 4.0;
+  b_ = (g + 1.0) / (g - 1.0);
+  c_ = 5.0 * g / 2.0;
+  d_ = 5.0 * (g + 1.0) / (7.0 - g);
+  e_ = (3.0 * g - 1.0) / 2.0;
+  alpha0_ = 0.4;
+  alpha2_ = -(g - 1.0) / (2.0 * g + 1.0);
+  alpha1_ = 5.0 * g / (3.0 * g - 1.0) * (6.0 * (2.0 - g) / (25.0 * g) - alpha2_);
+  alpha3_ = 3.0 / (2.0 * g + 1.0);
+  alpha4_ = 5.0 * alpha1_ / (2.0 - g);
+  alpha5_ = -2.0 / (2.0 - g);
+  v0_ = 2.0 / (5.0 * g);
+  v2_ = 4.0 / (5.0 * (g + 1.0));
+  // xi(delta) rises monotonically from 0 to 1: bisect in log(delta) for each table point.
+  constexpr std::size_t kIntervals = 4096;
+  table_.resize(kIntervals + 1);
+  const double log_hi = std::log(delta_max()), log_lo = log_hi - 700.0;
+  for (std::size_t k = 0; k <= kIntervals; ++k) {
+    const double xi = static_cast<double>(k) / kIntervals;
+    if (k == kIntervals) {
+      table_[k] = b_;
+      continue;
+    }
+    double lo = log_lo, hi = log_hi;
+    for (int it = 0; it < 80; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (at(std::exp(mid)).xi < xi ? lo : hi) = mid;
+    }
+    table_[k] = b_ * at(std::exp(0.5 * (lo + hi))).density;
+  }
+}
+
+SedovProfile::State SedovProfile::at(double delta) const {
+  const double v = v0_ + delta;
+  // x2 = b (c V - 1) = b c delta, since c V0 = 1: exact near the centre, where delta is tiny.
+  const double x1 = a_ * v, x2 = b_ * c_ * delta, x3 = d_ * (1.0 - e_ * v), x4 = b_ * (1.0 - c_ * v / gamma_);
+  State s;
+  s.xi = std::pow(x1, -alpha0_) * std::pow(x2, -alpha2_) * std::pow(x3, -alpha1_);
+  s.density = std::pow(x2, alpha3_) * std::pow(x3, alpha4_) * std::pow(x4, alpha5_);
+  s.velocity = x1 * s.xi;
+  s.pressure = std::pow(x1, 3.0 * alpha0_) * std::pow(x3, alpha4_ - 2.0 * alpha1_) * std::pow(x4, 1.0 + alpha5_);
+  return s;
+}
+
+double SedovProfile::density_ratio(double xi) const {
+  if (!(xi < 1.0)) return 1.0;  // also NaN: the undisturbed gas
+  if (!(xi > 0.0)) return table_.front();
+  const double f = xi * static_cast<double>(table_.size() - 1);
+  const auto k = std::min(table_.size() - 2, static_cast<std::size_t>(f));
+  const double w = f - static_cast<double>(k);
+  return table_[k] + w * (table_[k + 1] - table_[k]);
+}
+
+double sedov_xi0(double gamma) {
+  const SedovProfile p(gamma);
+  // In units R = 1, t = 1, rho = 1 (dR/dt = 2/5): E = alpha, and xi0 = alpha^(-1/5). The
+  // integrand in r, sampled at log-spaced delta (dense near the centre, where r -> 0 slowly),
+  // trapezoids, plus the small central sphere below the first sample (p ~ constant there).
+  const double g = gamma, us = 0.4, rho2 = (g + 1.0) / (g - 1.0), v2 = 2.0 / (g + 1.0) * us,
+               p2 = 2.0 / (g + 1.0) * us * us;
+  constexpr double kPi = 3.14159265358979323846;
+  auto integrand = [&](const SedovProfile::State& s) {
+    const double v = v2 * s.velocity;
+    return (0.5 * rho2 * s.density * v * v + p2 * s.pressure / (g - 1.0)) * 4.0 * kPi * s.xi * s.xi;
+  };
+  constexpr int kSamples = 200000;
+  const double log_hi = std::log(p.delta_max()), log_lo = log_hi - 35.0;
+  SedovProfile::State prev = p.at(std::exp(log_lo));
+  double energy = p2 * prev.pressure / (g - 1.0) * 4.0 / 3.0 * kPi * prev.xi * prev.xi * prev.xi;
+  for (int k = 1; k <= kSamples; ++k) {
+    const SedovProfile::State s = p.at(std::exp(log_lo + (log_hi - log_lo) * k / kSamples));
+    energy += 0.5 * (integrand(prev) + integrand(s)) * (s.xi - prev.xi);
+    prev = s;
+  }
+  return std::pow(energy, -0.2);
+}
+
 RadialProfile radial_density_profile(std::span<const double> radius, std::span<const double> density,
                                      double bin_width) {
   if (!(bin_width > 0.0) || !std::isfinite(bin_width))

@@ -21,8 +21,14 @@ struct LineSeries {
   std::string label;      // legend text, taken literally ('$' is not mathtext); "" for no entry
   std::vector<double> x, y;  // equal lengths; a NaN leaves a gap in the line
   bool markers = false;   // draw a marker at each point as well
-  std::string linestyle;  // matplotlib's: "" or "-" solid, "--" dashed, ":" dotted, "-." dash-dot
+  std::string linestyle;  // matplotlib's: "" or "-" solid, "--" dashed, ":" dotted, "-." dash-dot,
+                          // "none" no line (a scatter: markers only)
   std::string color;      // a matplotlib colour ("0.5" grey, "tab:red", "#1f77b4"); "": automatic
+  std::string marker;     // with markers: a matplotlib marker ("o", "s", "D", "*", "^"); "": "o"
+  double marker_size = 0.0;  // with markers: in points; 0: 3
+  // Empty, or one text per point, written beside it (small, in the series' colour; "" for none),
+  // taken literally like the labels: the settings of the marked points of a Pareto plot.
+  std::vector<std::string> point_labels;
 };
 
 struct PlotSpec {
@@ -38,7 +44,7 @@ struct PlotSpec {
 // Renders `spec` to `png`. Throws sdk::RuntimeError when python3 or matplotlib is missing
 // ("PNG plots need python3-matplotlib: apt-get install python3-matplotlib") or the script fails
 // (its error output is quoted), and sdk::InputError for a malformed spec (x and y lengths
-// differ). The interpreter is /usr/bin/python3, run isolated (-I) so that a PYTHONPATH or a
+// differ, or point_labels is neither empty nor one per point). The interpreter is /usr/bin/python3, run isolated (-I) so that a PYTHONPATH or a
 // user site cannot swap matplotlib; $EJECTA_PLOT_PYTHON names another one (a path, or a
 // name looked up on $PATH).
 void write_line_plot(const std::filesystem::path& png, const PlotSpec& spec);

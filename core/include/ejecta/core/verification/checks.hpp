@@ -12,7 +12,10 @@
 //             position; nearest image in a periodic box): shock_radius_rel_error = |R - R_exact| /
 //             R_exact, R measured from the binned density peak (sedov.hpp) of the last snapshot,
 //             R_exact = xi0 (E t^2/rho)^(1/5) (threshold 0.03); energy_drift = max |e_tot -
-//             e_tot[0]| / |e_tot[0]| over diagnostics.csv (threshold 5e-4).
+//             e_tot[0]| / |e_tot[0]| over diagnostics.csv (threshold 5e-4); for an ideal gas,
+//             density_l1 = sum V_i |rho_i - rho_exact(r_i)| / sum V_i [kg/m^3] (V_i = m_i / rho_i:
+//             the L1 norm over the volume) against the self-similar profile (sedov.hpp:
+//             SedovProfile) over the particles within l1_radius (1.5) R_exact, for information.
 //   static    A body that should stay at rest: max_speed_over_sound_speed = max |v| / max c_s in the
 //             last snapshot (threshold 1e-12); max_density_deviation = max |rho/rho_first - 1|
 //             against the first snapshot, particle by particle (by ParticleIDs), for information.
