@@ -750,6 +750,10 @@ output: {snapshot_every: 1e10 s}
   const json m = manifest_of(dir / "out");
   EXPECT_EQ(m["status"], "failed");
   EXPECT_NE(m["end"]["reason"].get<std::string>().find(message), std::string::npos) << m.dump(2);
+  // The scheduler's report, naming the failing step, is what the manifest keeps: the CLI does
+  // not write it again with an empty step.
+  EXPECT_EQ(m["end"]["step"], 1) << m.dump(2);
+  EXPECT_EQ(m["end"]["time"], 1e10) << m.dump(2);
   EXPECT_TRUE(fs::exists(dir / "out" / "snapshot_0000.h5"));
   EXPECT_FALSE(fs::exists(dir / "out" / "snapshot_0001.h5"));
   const auto s = verification::read_snapshot(dir / "out" / "snapshot_0000.h5");

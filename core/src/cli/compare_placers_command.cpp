@@ -598,8 +598,7 @@ Subcommand add_compare_placers_command(CLI::App& app) {
                   sdk::log::info(line);
                 } catch (const sdk::RuntimeError& e) {
                   sdk::log::error("placer " + placers[k] + ": run failed: " + e.what());
-                  core::RunEnded ended{sim, {}, e.what(), false};
-                  sinks.manifest->write("failed", &ended);
+                  sinks.manifest->record_failure(e.what());
                   row.status = std::string("run failed: ") + e.what();
                   any_failed = true;
                 }

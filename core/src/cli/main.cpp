@@ -99,8 +99,7 @@ int run_command(const ScenarioArgs& a, bool quiet, const std::string& command_li
   } catch (const sdk::RuntimeError& e) {
     // Logged once (stderr and run.log); the manifest records the failure too.
     sdk::log::error(std::string("run failed: ") + e.what());
-    core::RunEnded ended{sim, {}, e.what(), false};
-    sinks.manifest->write("failed", &ended);
+    sinks.manifest->record_failure(e.what());
     return kRuntimeFailure;
   }
   return kOk;

@@ -16,7 +16,10 @@ ManifestSink::ManifestSink(core::Simulation& sim, RunContext context) : sim_(sim
   sim_.bus().subscribe<core::RunStarted>([this](const core::RunStarted& e) {
     write(e.restarted ? "running (restarted)" : "running", nullptr);
   });
-  sim_.bus().subscribe<core::StepEnded>([this](const core::StepEnded& e) { steps_ = e.step.step; });
+  sim_.bus().subscribe<core::StepEnded>([this](const core::StepEnded& e) {
+    steps_ = e.step.step;
+    last_ = e.step;
+  });
   sim_.bus().subscribe<core::RunEnded>([this](const core::RunEnded& e) { write(e.ok ? "finished" : "failed", &e); });
 }
 
@@ -73,6 +76,13 @@ void ManifestSink::write(const std::string& status, const core::RunEnded* end) c
     j["end"] = {{"step", end->step.step}, {"time", end->step.time}, {"reason", end->reason}};
   }
   write_text_atomic(sim_.output_dir() / "manifest.json", j.dump(2) + "\n");
+  if (end) ended_ = true;
+}
+
+void ManifestSink::record_failure(const std::string& reason) const {
+  if (ended_) return;
+  const core::RunEnded ended{sim_, last_, reason, false};
+  write("failed", &ended);
 }
 
 Sinks attach_sinks(core::Simulation& sim, const RunContext& context) {

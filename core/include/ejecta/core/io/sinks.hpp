@@ -88,10 +88,17 @@ class ManifestSink {
  public:
   ManifestSink(core::Simulation& sim, RunContext context);
   void write(const std::string& status, const core::RunEnded* end) const;
+  // For a failure the scheduler did not report (one before its first step, or a sink that could
+  // not write then): records it, at the last completed step, unless the manifest already holds
+  // how the run ended. The scheduler's own report names the failing step; a second write here
+  // would overwrite it.
+  void record_failure(const std::string& reason) const;
  private:
   core::Simulation& sim_;
   RunContext ctx_;
   std::int64_t steps_ = 0;
+  sdk::StepInfo last_;          // the last completed step
+  mutable bool ended_ = false;  // an end (finished or failed) is in manifest.json
 };
 
 struct Sinks {
