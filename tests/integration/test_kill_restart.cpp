@@ -148,6 +148,9 @@ TEST(KillRestart, KilledAtAnyMomentEveryFileIsWholeAndTheRunRestartsToTheSameEnd
   const auto last = run_cli(args);
   ASSERT_EQ(last.exit_code, 0) << show(last);
   expect_complete(killed, "at the end");
+  // A kill mid-write leaves NAME.tmp.PID; the restarted run removes those of dead processes.
+  for (const auto& e : fs::recursive_directory_iterator(killed))
+    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << "left behind: " << e.path();
   const auto snapshots = files_like(killed, "snapshot_", ".h5");
   ASSERT_EQ(snapshots.size(), ref_snapshots.size());
   EXPECT_EQ(coordinates(snapshots.back()), coordinates(ref_snapshots.back()))

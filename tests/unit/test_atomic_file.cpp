@@ -1,5 +1,6 @@
 // Atomic writes: a file appears complete under its final name or not at all.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -103,4 +104,29 @@ TEST(IoAtomicFile, WriterThatCreatesNothingIsAnError) {
   EXPECT_THROW(ejecta::io::write_atomic(dir / "out.txt", [](const fs::path&) {}),
                ejecta::sdk::RuntimeError);
   EXPECT_TRUE(entries(dir).empty());
+}
+
+TEST(IoAtomicFile, RemovesOnlyTheTemporariesOfProcessesThatAreGone) {
+  // A killed writer's snapshot_0003.h5.tmp.<pid> is removed; a live process's (this one's) and
+  // files that only look alike are kept.
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) ::_exit(0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);  // reaped: its pid names no process now
+  const fs::path dir = scratch_dir();
+  const std::string dead = "snapshot_0003.h5.tmp." + std::to_string(child);
+  const std::string alive = "manifest.json.tmp." + std::to_string(::getpid());
+  for (const std::string name : {dead, alive, std::string("notes.tmp.txt"), std::string("a.tmp.12x"),
+                                 std::string("a.tmp."), std::string("snapshot_0001.h5")})
+    std::ofstream(dir / name) << "x";
+  fs::create_directories(dir / "sub");
+  std::ofstream(dir / "sub" / dead) << "x";  // only the folder itself is cleaned
+  const auto removed = ejecta::io::remove_stale_temporaries(dir);
+  ASSERT_EQ(removed.size(), 1u);
+  EXPECT_EQ(removed[0].filename().string(), dead);
+  EXPECT_EQ(entries(dir), (std::vector<std::string>{"a.tmp.", "a.tmp.12x", alive, "notes.tmp.txt",
+                                                    "snapshot_0001.h5", "sub"}));
+  EXPECT_TRUE(fs::exists(dir / "sub" / dead));
+  EXPECT_TRUE(ejecta::io::remove_stale_temporaries(dir / "missing").empty());
 }

@@ -76,8 +76,13 @@ int run_command(const ScenarioArgs& a, bool quiet, const std::string& command_li
   // Made before the output folder: a scene its components refuse leaves nothing behind.
   core::Simulation sim(std::move(scenario), loader);
   fs::create_directories(out);
+  // A killed earlier run's half-written files, in the folder and its analysis/ (analysis_sink.cpp).
+  auto stale = io::remove_stale_temporaries(out);
+  for (auto& f : io::remove_stale_temporaries(out / "analysis")) stale.push_back(std::move(f));
   io::write_text_atomic(out / "resolved.yaml", resolved);
   core::log_to_file(out / "run.log");
+  for (const auto& f : stale)
+    sdk::log::info("removed " + f.filename().string() + ", a half-written file of a run that was killed");
   const int used_threads = threads > 0 ? threads : omp_get_max_threads();
   sdk::log::info("ejecta " EJECTA_VERSION_STRING ": " + a.scenario + " -> " + out.string() + " (" +
                  std::to_string(used_threads) + (used_threads == 1 ? " thread)" : " threads)"));

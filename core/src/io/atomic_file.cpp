@@ -3,11 +3,13 @@
 // sees either the old file or the complete new one, never a half-written file.
 #include "ejecta/core/io/atomic_file.hpp"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <exception>
+#include <charconv>
 #include <fstream>
 #include <system_error>
 
@@ -73,6 +75,26 @@ void write_text_atomic(const fs::path& path, std::string_view content) {
       throw sdk::RuntimeError("cannot close '" + tmp.string() + "' (for '" + path.string() +
                               "'): " + std::strerror(errno));
   });
+}
+
+std::vector<fs::path> remove_stale_temporaries(const fs::path& dir) {
+  std::vector<fs::path> removed;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const auto at = name.rfind(".tmp.");
+    if (at == std::string::npos || at == 0) continue;
+    const char* first = name.data() + at + 5;
+    const char* last = name.data() + name.size();
+    long pid = 0;
+    const auto [end, err] = std::from_chars(first, last, pid);
+    if (err != std::errc() || end != last || first == last || pid <= 0) continue;  // not ours
+    if (pid == static_cast<long>(::getpid())) continue;
+    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // alive (or not ours to judge)
+    std::error_code rm;
+    if (entry.is_regular_file(rm) && fs::remove(entry.path(), rm)) removed.push_back(entry.path());
+  }
+  return removed;
 }
 
 }  // namespace ejecta::io

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <functional>
 #include <string_view>
+#include <vector>
 
 namespace ejecta::io {
 
@@ -14,5 +15,12 @@ void write_atomic(const std::filesystem::path& path,
 
 // Convenience: the whole content at once.
 void write_text_atomic(const std::filesystem::path& path, std::string_view content);
+
+// A process killed mid-write (SIGKILL, a power cut) leaves its `<name>.tmp.<pid>` behind: never
+// under a final name, but clutter that a later run in the same folder would otherwise keep.
+// Removes, directly in `dir` (not below it), each such file whose process no longer exists
+// (kill(pid, 0) says ESRCH), and returns what it removed; a live process's temporaries (another
+// run writing into the same folder) are left alone. A missing folder removes nothing.
+std::vector<std::filesystem::path> remove_stale_temporaries(const std::filesystem::path& dir);
 
 }  // namespace ejecta::io
