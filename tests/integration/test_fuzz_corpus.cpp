@@ -40,7 +40,9 @@ TEST(FuzzCorpus, EveryDamagedSnapshotAndCheckpointIsRefusedNamingTheFile) {
   ASSERT_GE(files.size(), 4u);
   for (const auto& f : files) {
     const std::string name = f.filename().string();
-    const bool damaged = name.find("cut") != std::string::npos || name.find("flipped") != std::string::npos;
+    // cut short, a flipped bit, or an input a fuzzer found (named *fuzzed*, kept once fixed)
+    const bool damaged = name.find("cut") != std::string::npos || name.find("flipped") != std::string::npos ||
+                         name.find("fuzzed") != std::string::npos;
     const auto a = run_cli({"analyze", f.string(), "--pass", "bound-mass", "--json"});
     if (damaged) {
       EXPECT_EQ(a.exit_code, 2) << f << "\n" << show(a);
@@ -48,12 +50,15 @@ TEST(FuzzCorpus, EveryDamagedSnapshotAndCheckpointIsRefusedNamingTheFile) {
     } else {
       EXPECT_TRUE(a.exit_code == 0 || a.exit_code == 2) << f << "\n" << show(a);  // a checkpoint is not a snapshot
     }
+    // The refusal is the last word: no HDF5 trace at exit (hdf5_util.cpp) after it.
+    EXPECT_EQ(a.err.find("closing library"), std::string::npos) << f << "\n" << a.err;
     if (name.rfind("checkpoint", 0) == 0 && damaged) {
       const fs::path out = scratch_dir() / name;
       const auto r = run_cli({"run", source_path("scenarios/verification/cold_collapse.yaml").string(), "--quiet",
                               "--out", out.string(), "--set", "bodies.sphere.nodes_across=4", "--restart", f.string()});
       EXPECT_EQ(r.exit_code, 2) << f << "\n" << show(r);
       EXPECT_NE(r.err.find(f.string()), std::string::npos) << r.err;
+      EXPECT_EQ(r.err.find("closing library"), std::string::npos) << f << "\n" << r.err;
     }
   }
 }

@@ -460,25 +460,12 @@ void write_checkpoint(const fs::path& path, const sdk::ParticleStore& store,
   });
 }
 
-CheckpointState read_checkpoint(const fs::path& path, sdk::ParticleStore& store) {
-  QuietHdf5 quiet;
-  const Where w{path.string()};
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw sdk::InputError("checkpoint " + path.string() + " does not exist");
-  if (fs::is_directory(path, ec))
-    throw sdk::InputError(path.string() + " is not an Ejecta checkpoint (it is a folder)");
-  const htri_t is_hdf5 = H5Fis_hdf5(path.c_str());
-  if (is_hdf5 < 0)  // unreadable (permissions, ...)
-    throw sdk::InputError(path.string() + " cannot be read as an Ejecta checkpoint (HDF5: " +
-                          h5_detail() + ")");
-  if (is_hdf5 == 0)
-    throw sdk::InputError(path.string() + " is not an Ejecta checkpoint (not an HDF5 file)");
+namespace {
 
-  const hid_t opened = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (opened < 0)  // truncated or damaged: the user's file, not our failure
-    throw sdk::InputError(path.string() + " cannot be read as an Ejecta checkpoint (HDF5: " +
-                          h5_detail() + ")");
-  Handle file(opened, H5Fclose);
+// read_checkpoint once the file is open: the header and every field checked before the store
+// is touched.
+CheckpointState read_opened_checkpoint(Handle& file, const fs::path& path, sdk::ParticleStore& store,
+                                      const Where& w) {
   const std::string root = "group " + w.at("/");
   std::optional<std::string> format;
   if (has_attr(file, "format", root)) format = read_string_attr(file, "format", root);
@@ -528,6 +515,35 @@ CheckpointState read_checkpoint(const fs::path& path, sdk::ParticleStore& store)
   fields.reset();
   file.close("cannot close HDF5 file '" + path.string() + "'");
   return state;
+}
+
+}  // namespace
+
+CheckpointState read_checkpoint(const fs::path& path, sdk::ParticleStore& store) {
+  QuietHdf5 quiet;
+  const Where w{path.string()};
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw sdk::InputError("checkpoint " + path.string() + " does not exist");
+  if (fs::is_directory(path, ec))
+    throw sdk::InputError(path.string() + " is not an Ejecta checkpoint (it is a folder)");
+  const htri_t is_hdf5 = H5Fis_hdf5(path.c_str());
+  if (is_hdf5 < 0)  // unreadable (permissions, ...)
+    throw sdk::InputError(path.string() + " cannot be read as an Ejecta checkpoint (HDF5: " +
+                          h5_detail() + ")");
+  if (is_hdf5 == 0)
+    throw sdk::InputError(path.string() + " is not an Ejecta checkpoint (not an HDF5 file)");
+
+  const hid_t opened = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (opened < 0)  // truncated or damaged: the user's file, not our failure
+    throw sdk::InputError(path.string() + " cannot be read as an Ejecta checkpoint (HDF5: " +
+                          h5_detail() + ")");
+  Handle file(opened, H5Fclose);
+  try {
+    return read_opened_checkpoint(file, path, store, w);
+  } catch (const sdk::RuntimeError& e) {
+    // HDF5 refused a read in a file that opened: a damaged file is bad input, not our failure.
+    corrupt(path, e.what());
+  }
 }
 
 }  // namespace ejecta::io

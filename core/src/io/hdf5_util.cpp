@@ -6,6 +6,17 @@
 
 namespace ejecta::io::h5 {
 
+namespace {
+
+// A damaged file's metadata can make H5Fclose fail, leaving the file open in the library (a
+// fuzzed checkpoint does). HDF5's own exit handler then loops over it and prints "HDF5: infinite
+// loop closing library" and a trace after our clear refusal. Every file Ejecta writes is closed
+// explicitly before it is renamed into place (atomic_file.hpp), so the handler has nothing of
+// ours to flush: it is switched off when libejecta_core loads, before the first HDF5 call.
+[[maybe_unused]] const bool kNoExitHandler = (H5dont_atexit(), true);
+
+}  // namespace
+
 std::string h5_detail() {
   std::string msg;
   H5Ewalk2(
