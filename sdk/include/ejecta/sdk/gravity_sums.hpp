@@ -132,7 +132,9 @@ inline __attribute__((always_inline)) void accumulate_softened(const KernelTable
     alignas(64) double closest[lanes];
     for (int l = 0; l < lanes; ++l) closest[l] = std::numeric_limits<double>::infinity();
     for (std::int64_t c = b; c < be; c += lanes) {
-#pragma omp simd aligned(closest : 64)
+      // No aligned(closest) clause: the compiler sees the alignas of this local array, and the
+      // clause crashes clang 14's code generation under UBSan (the fuzz build).
+#pragma omp simd
       for (int l = 0; l < lanes; ++l) {
         const std::int64_t j = c + l;
         const double dx = x[j] - xi;
