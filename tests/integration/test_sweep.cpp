@@ -516,6 +516,11 @@ TEST(Sweep, AVerificationProblemsMetricsAreTheError) {
   // A small Sedov blast (13^3 and 16^3 nodes, to t = 0.02) at two resolutions: the value defaults to the
   // check's density_l1 against the self-similar profile, and every metric is tabulated.
   const fs::path out = scratch_dir() / "out";
+  // An earlier, longer sweep into the same folder left a later snapshot behind: the check must
+  // read this run's last snapshot, not that one; the user's own files stay.
+  fs::create_directories(out / "run_00");
+  std::ofstream(out / "run_00" / "snapshot_0099.h5") << "an earlier sweep's snapshot";
+  std::ofstream(out / "run_00" / "notes.txt") << "mine";
   const CommandResult r = ejecta({"sweep", "scenarios/verification/sedov.yaml", "--vary",
                                   "bodies.gas.nodes_across=13,16", "--verify", "sedov", "--set", "run.end_time=0.02",
                                   "--set", "output.snapshot_every=0.02", "--threads", "1", "--jobs", "2", "--no-plot",
@@ -536,6 +541,8 @@ TEST(Sweep, AVerificationProblemsMetricsAreTheError) {
   EXPECT_EQ(j.at("error"), "verify.density_l1");
   EXPECT_EQ(j.at("runs")[0].at("verify_status"), "ok");
   EXPECT_TRUE(j.at("runs")[0].at("verify").contains("shock_radius"));
+  EXPECT_FALSE(fs::exists(out / "run_00" / "snapshot_0099.h5"));
+  EXPECT_TRUE(fs::exists(out / "run_00" / "notes.txt"));
 }
 
 TEST(Sweep, DrawsThePlotOrWarnsWithoutMatplotlib) {

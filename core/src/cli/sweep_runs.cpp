@@ -262,6 +262,28 @@ void ProgressBar::finish() {
 
 // ---- the runs -------------------------------------------------------------------------------
 
+namespace {
+
+// Files of an earlier sweep into the same folder must not pass for this run's results: the
+// `stale` files, and every snapshot and checkpoint (a rerun that writes fewer snapshots would
+// otherwise leave the old last one, which `--verify` reads, in place). Only files Ejecta names
+// so are removed; anything else in the folder is the user's.
+void clear_earlier_results(const fs::path& dir, const std::vector<fs::path>& stale) {
+  std::error_code ec;
+  for (const auto& f : stale) fs::remove(dir / f, ec);
+  std::vector<fs::path> outputs;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    const std::string ext = e.path().extension().string();
+    const bool ours = (name.rfind("snapshot_", 0) == 0 && (ext == ".h5" || ext == ".xmf")) ||
+                      (name.rfind("checkpoint_", 0) == 0 && ext == ".h5") || name == "snapshots.xmf";
+    if (ours) outputs.push_back(e.path());
+  }
+  for (const auto& f : outputs) fs::remove(f, ec);
+}
+
+}  // namespace
+
 void run_all(std::vector<Run>& runs, const std::vector<std::size_t>& order, int jobs,
              const std::vector<fs::path>& stale, ProgressBar& bar,
              const std::function<void(Run&, std::size_t)>& finished) {
@@ -276,9 +298,7 @@ void run_all(std::vector<Run>& runs, const std::vector<std::size_t>& order, int 
   while (next < order.size() || !running.empty()) {
     while (static_cast<int>(running.size()) < jobs && next < order.size()) {
       Run& r = runs[order[next]];
-      // Files of an earlier sweep into the same folder must not pass for this run's results.
-      std::error_code ec;
-      for (const auto& f : stale) fs::remove(r.dir / f, ec);
+      clear_earlier_results(r.dir, stale);
       try {
         running.push_back({spawn_run(exe, r.argv, r.log), order[next], Clock::now()});
       } catch (const sdk::RuntimeError& e) {

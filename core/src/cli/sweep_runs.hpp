@@ -109,8 +109,9 @@ class ProgressBar {
 
 // Runs runs[order[0]], runs[order[1]], ..., at most `jobs` at a time. `finished(run, count)` is
 // called as each one ends (its wall, CPU and memory set, the outcome not yet read). Before a
-// run starts, the files `stale` (relative to its folder) are removed, so that an earlier sweep's
-// results in the same folder cannot pass for this run's.
+// run starts, the files `stale` (relative to its folder) and every snapshot and checkpoint in
+// it are removed, so that an earlier sweep's results in the same folder cannot pass for this
+// run's.
 void run_all(std::vector<Run>& runs, const std::vector<std::size_t>& order, int jobs,
              const std::vector<fs::path>& stale, ProgressBar& bar,
              const std::function<void(Run&, std::size_t)>& finished);
