@@ -366,6 +366,7 @@ void read_field_values(hid_t fields, const FieldEntry& e, sdk::ParticleStore& st
   const std::size_t n = store.size();
   if (n == 0) return;
   Handle dset = make(H5Dopen2(fields, e.link.c_str(), H5P_DEFAULT), H5Dclose, "cannot open " + where);
+  check_stored_size(dset, where);
   if (e.spec.type == sdk::FieldType::integer) {
     check_read(H5Dread(dset, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT,
                   store.integer(e.spec.name).data()),
@@ -431,6 +432,7 @@ CheckpointState read_state(hid_t file, const fs::path& path, const Where& w) {
       const std::size_t size = H5Tget_size(type);
       if (*length > size) corrupt(path, where + " is shorter than its 'length'");
       std::string buf(size, '\0');
+      check_stored_size(dset, where);
       check_read(H5Dread(dset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()), "cannot read " + where);
       buf.resize(static_cast<std::size_t>(*length));
       state.texts[*key] = std::move(buf);

@@ -41,6 +41,61 @@ void check_read(herr_t status, const std::string& what) {
   if (status < 0) throw sdk::InputError(what + " (HDF5: " + h5_detail() + "): the file is damaged");
 }
 
+void check_stored_size(hid_t dset, const std::string& where) {
+  Handle type = make(H5Dget_type(dset), H5Tclose, "cannot get the type of " + where);
+  Handle space = make(H5Dget_space(dset), H5Sclose, "cannot get the dataspace of " + where);
+  Handle dcpl = make(H5Dget_create_plist(dset), H5Pclose, "cannot get the creation properties of " + where);
+  const auto element = static_cast<hsize_t>(H5Tget_size(type));
+  const hssize_t points = H5Sget_simple_extent_npoints(space);
+  if (element == 0 || points < 0) fail("cannot get the size of " + where);
+  auto damaged = [&](hsize_t stored, const std::string& expected) {
+    throw sdk::InputError(where + " stores " + std::to_string(stored) + " bytes where " + expected +
+                          ": the file is damaged");
+  };
+  switch (H5Pget_layout(dcpl)) {
+    case H5D_CONTIGUOUS:
+    case H5D_COMPACT: {
+      const hsize_t stored = H5Dget_storage_size(dset), need = element * static_cast<hsize_t>(points);
+      if (stored != need && !(stored == 0 && points > 0 && H5Pget_layout(dcpl) == H5D_CONTIGUOUS))
+        damaged(stored, "its shape needs " + std::to_string(need));
+      return;  // an unallocated contiguous dataset reads as its fill value
+    }
+    case H5D_CHUNKED: {
+      const int filters = H5Pget_nfilters(dcpl);
+      if (filters < 0) fail("cannot list the filters of " + where);
+      for (int k = 0; k < filters; ++k) {
+        unsigned flags = 0, config = 0;
+        std::size_t nvalues = 0;
+        if (H5Pget_filter2(dcpl, static_cast<unsigned>(k), &flags, &nvalues, nullptr, 0, nullptr, &config) !=
+            H5Z_FILTER_FLETCHER32)
+          return;  // a pipeline we cannot predict the sizes of
+      }
+      const int rank = H5Pget_chunk(dcpl, 0, nullptr);
+      if (rank <= 0) fail("cannot get the chunk shape of " + where);
+      std::vector<hsize_t> chunk(static_cast<std::size_t>(rank));
+      if (H5Pget_chunk(dcpl, rank, chunk.data()) != rank) fail("cannot get the chunk shape of " + where);
+      hsize_t need = element;
+      for (auto c : chunk) need *= c;
+      need += 4 * static_cast<hsize_t>(filters);
+      hsize_t chunks = 0;
+      check_read(H5Dget_num_chunks(dset, space, &chunks), "cannot count the chunks of " + where);
+      std::vector<hsize_t> offset(chunk.size());
+      for (hsize_t i = 0; i < chunks; ++i) {
+        unsigned mask = 0;
+        haddr_t address = 0;
+        hsize_t stored = 0;
+        check_read(H5Dget_chunk_info(dset, space, i, offset.data(), &mask, &address, &stored),
+                   "cannot read the chunk index of " + where);
+        if (stored != need)
+          damaged(stored, "chunk " + std::to_string(i) + " needs " + std::to_string(need));
+      }
+      return;
+    }
+    default:
+      throw sdk::InputError(where + " has a storage layout Ejecta does not write: the file is damaged");
+  }
+}
+
 Handle make(hid_t id, Handle::Closer closer, const std::string& what) {
   if (id < 0) fail(what);
   return Handle(id, closer);

@@ -31,6 +31,16 @@ void check_read(herr_t status, const std::string& what);
 
 // Owns an HDF5 id and closes it with the matching H5?close, so that no id leaks when an error
 // throws (the files are opened with H5F_CLOSE_SEMI: a leaked id would make closing fail).
+// Before reading a dataset of a file the user gave: refuses one whose stored bytes cannot be
+// what its shape and type need, with sdk::InputError "<where> stores N bytes where ...: the file
+// is damaged". HDF5 1.10 itself reads a chunk whose recorded size was damaged past the end of
+// its buffer (found by the fuzzer, tests/fuzz/corpus/snapshot/checkpoint_fuzzed_chunk_size.h5),
+// so the sizes are checked first: contiguous and compact data must hold exactly the extent;
+// each chunk of a chunked dataset whose filters are all Fletcher32 (what Ejecta writes) must
+// hold exactly a chunk plus 4 bytes of checksum per filter. Other filter pipelines (a file
+// written by h5py with compression) cannot be predicted and are left to HDF5.
+void check_stored_size(hid_t dset, const std::string& where);
+
 class Handle {
  public:
   using Closer = herr_t (*)(hid_t);

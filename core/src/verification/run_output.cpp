@@ -55,6 +55,7 @@ std::vector<T> read_rows(hid_t group, const std::string& group_name, const std::
   std::vector<T> out(n * static_cast<std::size_t>(columns));
   if (!out.empty()) {
     const hid_t mem = std::is_same_v<T, std::int64_t> ? H5T_NATIVE_INT64 : H5T_NATIVE_DOUBLE;
+    check_stored_size(dset, where);
     check_read(H5Dread(dset, mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "cannot read " + where);
   }
   return out;
