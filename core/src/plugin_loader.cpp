@@ -59,13 +59,18 @@ fs::path PluginLoader::own_plugin_dir() {
 }
 
 std::vector<fs::path> PluginLoader::default_search_paths() {
-  std::vector<fs::path> paths{own_plugin_dir()};
+  // The folders the user names come before the default one, as PATH and PYTHONPATH do: a plugin
+  // being rebuilt in a folder on $EJECTA_PLUGIN_PATH is the one used, not a copy installed
+  // earlier into the own folder.
+  std::vector<fs::path> paths;
   if (const char* env = std::getenv("EJECTA_PLUGIN_PATH")) {
     std::stringstream ss(env);
     std::string item;
     while (std::getline(ss, item, ':'))
-      if (!item.empty()) paths.emplace_back(item);
+      if (!item.empty() && std::find(paths.begin(), paths.end(), fs::path(item)) == paths.end()) paths.emplace_back(item);
   }
+  const fs::path own = own_plugin_dir();
+  if (std::find(paths.begin(), paths.end(), own) == paths.end()) paths.push_back(own);
   return paths;
 }
 

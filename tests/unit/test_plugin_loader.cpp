@@ -7,6 +7,7 @@
 #include "ejecta/sdk/abi.hpp"
 #include "ejecta/sdk/analysis.hpp"
 #include "ejecta/sdk/timestep.hpp"
+#include "test_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace ejecta;
@@ -138,9 +139,27 @@ TEST(PluginLoader, SearchPathComesFromTheEnvironment) {
   const auto paths = core::PluginLoader::default_search_paths();
   ::unsetenv("EJECTA_PLUGIN_PATH");
   ASSERT_EQ(paths.size(), 3u);
-  EXPECT_EQ(paths[0], fs::path(EJECTA_PLUGIN_BUILD_DIR)) << "the build tree's core searches the build tree's plugins";
-  EXPECT_EQ(paths[1], fs::path("/tmp/a-plugin-dir"));
-  EXPECT_EQ(paths[2], fs::path("/tmp/another"));
+  EXPECT_EQ(paths[0], fs::path("/tmp/a-plugin-dir")) << "the folders the user names come first";
+  EXPECT_EQ(paths[1], fs::path("/tmp/another"));
+  EXPECT_EQ(paths[2], fs::path(EJECTA_PLUGIN_BUILD_DIR)) << "the build tree's core searches the build tree's plugins";
+}
+
+TEST(PluginLoader, ACopyOnThePluginPathIsUsedBeforeTheOwnFoldersOne) {
+  // A plugin author rebuilding in a folder on EJECTA_PLUGIN_PATH, with an older copy installed
+  // in ejecta's own folder: the run takes the one being rebuilt.
+  const fs::path dir = test::scratch_dir();
+  for (const char* f : {"libejecta-eos-ideal-gas.so", "libejecta-eos-ideal-gas.so.manifest.json"})
+    fs::copy_file(fs::path(EJECTA_PLUGIN_BUILD_DIR) / f, dir / f);
+  ::setenv("EJECTA_PLUGIN_PATH", dir.c_str(), 1);
+  core::Registry reg;
+  core::PluginLoader loader(reg);
+  ::unsetenv("EJECTA_PLUGIN_PATH");
+  ASSERT_TRUE(loader.ensure("eos", "ideal-gas"));
+  ASSERT_EQ(loader.loaded().size(), 1u);
+  EXPECT_EQ(loader.loaded()[0]->path, fs::weakly_canonical(dir / "libejecta-eos-ideal-gas.so"));
+  // The own folder's copy, asked for explicitly, is refused: the component has its library.
+  const std::string msg = load_error(loader, fs::path(EJECTA_PLUGIN_BUILD_DIR) / "libejecta-eos-ideal-gas.so");
+  EXPECT_NE(msg.find("component eos.ideal-gas is registered twice"), std::string::npos) << msg;
 }
 
 TEST(Registry, UnknownNameListsTheKnownOnesWithASuggestion) {

@@ -33,9 +33,11 @@ class PluginLoader {
  public:
   explicit PluginLoader(Registry& registry);
 
-  // Search path, in order: this ejecta's own plugin folder, then each entry of
-  // $EJECTA_PLUGIN_PATH (':'-separated). A scenario's plugin_paths are added by add_search_path
-  // (they come first, so a scene can override an installed plugin). The own folder is found
+  // Search path, in order: each entry of $EJECTA_PLUGIN_PATH (':'-separated), then this
+  // ejecta's own plugin folder. A scenario's plugin_paths are added by add_search_path (they come
+  // first of all, so a scene can override an installed plugin). A component is taken from the
+  // first library on the path that provides it; a later library providing it too is refused
+  // when loaded (`ejecta plugins` shows it so) and never used. The own folder is found
   // from where libejecta_core.so was loaded: the build tree's plugin folder when it is the build
   // tree's library, else <libdir>/ejecta/plugins beside it, so an installed tree can be moved
   // (and an installed ejecta never picks up a build tree's plugins).
