@@ -404,6 +404,13 @@ bool scan_number(std::string_view text, std::size_t& pos, double& value) {
 // -----------------------------------------------------------------------------------------------
 
 std::string Dimension::si_unit() const {
+  // The four derived units a reader knows at a glance ("Pa", not "kg m^-1 s^-2"); the parser
+  // reads them back (resolved.yaml). Others, such as m^2 s^-2 (a specific energy or a
+  // potential, J/kg either way), stay in base units.
+  if (*this == dim::pressure) return "Pa";
+  if (*this == dim::energy) return "J";
+  if (*this == dim::force) return "N";
+  if (*this == dim::power) return "W";
   const std::array<std::pair<const char*, int>, 5> parts{{
       {"kg", mass},
       {"m", length},

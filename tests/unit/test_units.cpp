@@ -64,13 +64,19 @@ TEST(Dimension, SiUnitText) {
   EXPECT_EQ(dim::speed.si_unit(), "m s^-1");
   EXPECT_EQ(dim::acceleration.si_unit(), "m s^-2");
   EXPECT_EQ(dim::density.si_unit(), "kg m^-3");
-  EXPECT_EQ(dim::energy.si_unit(), "kg m^2 s^-2");
+  EXPECT_EQ(dim::energy.si_unit(), "J");
   EXPECT_EQ(dim::specific_energy.si_unit(), "m^2 s^-2");
-  EXPECT_EQ(dim::pressure.si_unit(), "kg m^-1 s^-2");
+  EXPECT_EQ(dim::pressure.si_unit(), "Pa");
   EXPECT_EQ(dim::angular_momentum.si_unit(), "kg m^2 s^-1");
   EXPECT_EQ((dim::energy / dim::mass / dim::temperature).si_unit(), "m^2 s^-2 K^-1");
   EXPECT_EQ((dim::angle / dim::time).si_unit(), "s^-1 rad");
   EXPECT_EQ(dim::temperature.pow(-1).si_unit(), "K^-1");
+  EXPECT_EQ(dim::force.si_unit(), "N");
+  EXPECT_EQ(dim::power.si_unit(), "W");
+  // What si_unit writes (resolved.yaml, messages) reads back as the same dimension.
+  for (const auto d : {dim::pressure, dim::energy, dim::force, dim::power, dim::specific_energy, dim::density,
+                       dim::angular_momentum, dim::none})
+    EXPECT_EQ(ejecta::sdk::parse_quantity("2.5 " + d.si_unit()).dimension, d) << d.si_unit();
 }
 
 TEST(Dimension, Names) {

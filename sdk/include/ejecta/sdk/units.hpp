@@ -30,7 +30,7 @@ struct Dimension {
   }
   constexpr bool dimensionless() const { return *this == Dimension{}; }
 
-  EJECTA_API std::string si_unit() const;  // "m s^-1", "kg m^-3", "1" for dimensionless
+  EJECTA_API std::string si_unit() const;  // "m s^-1", "kg m^-3", "Pa", "J", "N", "W"; "1" for dimensionless
   EJECTA_API std::string name() const;     // "speed", "density", or the SI unit if unnamed
 };
 
