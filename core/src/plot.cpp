@@ -3,8 +3,6 @@
 // ever put on a command line or into code, so labels need no quoting.
 #include "ejecta/core/plot.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -20,6 +18,7 @@
 #include <string_view>
 
 #include "ejecta/core/io/atomic_file.hpp"
+#include "ejecta/core/process.hpp"
 #include "ejecta/sdk/error.hpp"
 
 extern char** environ;
@@ -164,21 +163,11 @@ int run_program(const std::vector<std::string>& argv, const std::vector<std::str
     if (!replaced) env.emplace_back(var);
   }
   env.insert(env.end(), env_set.begin(), env_set.end());
-  std::vector<char*> argv_c, env_c;
-  for (const auto& a : argv) argv_c.push_back(const_cast<char*>(a.c_str()));
-  argv_c.push_back(nullptr);
-  for (const auto& e : env) env_c.push_back(const_cast<char*>(e.c_str()));
+  std::vector<char*> env_c;
+  for (const auto& e : env) env_c.push_back(const_cast<char*>(e.c_str()));  // posix_spawn's signature
   env_c.push_back(nullptr);
-
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = 0;
-  const int rc = ::posix_spawnp(&pid, argv_c[0], &actions, nullptr, argv_c.data(), env_c.data());
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return -rc;
+  const pid_t pid = core::spawn_logged(argv.at(0), argv, log, env_c.data(), true);
+  if (pid < 0) return pid;
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) return -errno;

@@ -2,8 +2,6 @@
 // progress bar (sweep_runs.hpp).
 #include "sweep_runs.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -19,11 +17,11 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "ejecta/core/process.hpp"
 #include "ejecta/core/suggest.hpp"
 #include "ejecta/core/verification/checks.hpp"
 #include "ejecta/sdk/error.hpp"
 
-extern char** environ;
 
 namespace ejecta::cli::sweep {
 
@@ -40,20 +38,9 @@ std::string trim_line(const std::string& s) {
 // Starts `argv` (argv[0] is the program) with stdin from /dev/null and stdout and stderr into
 // `log`. Throws sdk::RuntimeError when the process cannot be started.
 pid_t spawn_run(const fs::path& exe, const std::vector<std::string>& argv, const fs::path& log) {
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  const std::string log_path = log.string();
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, exe.c_str(), &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0)
-    throw sdk::RuntimeError("cannot start " + exe.string() + " (log " + log_path + "): " + std::strerror(rc));
+  const pid_t pid = core::spawn_logged(exe, argv, log);
+  if (pid < 0)
+    throw sdk::RuntimeError("cannot start " + exe.string() + " (log " + log.string() + "): " + std::strerror(-pid));
   return pid;
 }
 
