@@ -24,16 +24,17 @@ struct QuickstartRun {
   double wall_seconds = 0;
 };
 
-// ctest runs every test in a process of its own, so each test runs the quickstart into its
-// own folder.
+// ctest runs every test in a process of its own: the tests share one run of the quickstart
+// (test_support.hpp: shared_cli_run), made by whichever test comes first.
 const QuickstartRun& quickstart() {
   static const QuickstartRun run = [] {
     QuickstartRun r;
-    r.out = scratch_dir() / "out";
-    const auto t0 = std::chrono::steady_clock::now();
-    r.result = run_cli({"run", source_path("scenarios/quickstart.yaml").string(), "--out", r.out.string(), "--quiet",
-                        "--threads", "1"});  // ctest runs two tests at once on 2 cores
-    r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.out = shared_run_dir("quickstart");
+    const SharedRun shared = shared_cli_run(
+        "quickstart", {"run", source_path("scenarios/quickstart.yaml").string(), "--out", r.out.string(), "--quiet",
+                       "--threads", "1"});  // ctest runs two tests at once on 2 cores
+    r.result = shared.result;
+    r.wall_seconds = shared.wall_seconds;
     return r;
   }();
   return run;

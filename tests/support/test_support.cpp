@@ -2,12 +2,17 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace ejecta::test {
 
@@ -72,6 +77,68 @@ fs::path scratch_dir() {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
+}
+
+fs::path shared_run_dir(const std::string& name) { return fs::path(EJECTA_BINARY_DIR) / "test-shared" / name / "out"; }
+
+namespace {
+
+// What the shared run depends on, as text: compared whole, so no hash can collide.
+std::string shared_run_key(const std::vector<std::string>& args) {
+  std::ostringstream key;
+  auto stamp = [&](const fs::path& f) {
+    std::error_code ec;
+    const auto size = fs::file_size(f, ec);
+    const auto time = fs::last_write_time(f, ec).time_since_epoch().count();
+    key << "file " << f.string() << " " << size << " " << time << "\n";
+  };
+  stamp(EJECTA_CLI);
+  for (const char* dir : {EJECTA_PLUGIN_BUILD_DIR, EJECTA_BINARY_DIR "/lib"}) {
+    std::error_code ec;
+    std::vector<fs::path> libs;
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (e.path().extension() == ".so" || e.path().string().find(".so.") != std::string::npos) libs.push_back(e.path());
+    std::sort(libs.begin(), libs.end());
+    for (const auto& l : libs) stamp(l);
+  }
+  for (const auto& a : args) {
+    key << "arg " << a << "\n";
+    std::error_code ec;
+    if (fs::is_regular_file(a, ec)) key << "content " << read_text(a) << "\n";
+  }
+  return key.str();
+}
+
+}  // namespace
+
+SharedRun shared_cli_run(const std::string& name, const std::vector<std::string>& args) {
+  const fs::path out = shared_run_dir(name), top = out.parent_path();
+  fs::create_directories(top);
+  // flock: released when the descriptor closes, also if this process dies.
+  const int lock = ::open((top / "lock").c_str(), O_RDWR | O_CREAT, 0644);
+  if (lock < 0 || ::flock(lock, LOCK_EX) != 0) ADD_FAILURE() << "cannot lock " << (top / "lock");
+  SharedRun r;
+  const std::string key = shared_run_key(args);
+  if (read_text(top / "key") == key && fs::exists(top / "exit_code")) {
+    r.result.exit_code = std::stoi(read_text(top / "exit_code"));
+    r.result.out = read_text(top / "stdout");
+    r.result.err = read_text(top / "stderr");
+    r.wall_seconds = std::stod(read_text(top / "wall_seconds"));
+    r.reused = true;
+  } else {
+    for (const char* f : {"key", "exit_code", "stdout", "stderr", "wall_seconds"}) fs::remove(top / f);
+    fs::remove_all(out);
+    const auto t0 = std::chrono::steady_clock::now();
+    r.result = run_cli(args);
+    r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::ofstream(top / "stdout", std::ios::binary) << r.result.out;
+    std::ofstream(top / "stderr", std::ios::binary) << r.result.err;
+    std::ofstream(top / "wall_seconds") << r.wall_seconds;
+    std::ofstream(top / "key", std::ios::binary) << key;
+    std::ofstream(top / "exit_code") << r.result.exit_code;  // last: marks the run complete
+  }
+  if (lock >= 0) ::close(lock);
+  return r;
 }
 
 fs::path source_path(const std::string& relative) { return fs::path(EJECTA_SOURCE_DIR) / relative; }

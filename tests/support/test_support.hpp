@@ -22,6 +22,21 @@ CommandResult run_cli_in_source(const std::vector<std::string>& args, const std:
 // Exit code, stdout and stderr, for a failure message.
 std::string show(const CommandResult& r);
 
+// A CLI run shared by the tests that need the same one (ctest runs each test in a process of its
+// own, and a whole scenario under ASan takes minutes). `args` run once into
+// build/test-shared/NAME/out (the caller passes that folder, shared_run_dir(NAME), as --out);
+// the first test to ask runs it, holding a lock, and later ones (including one waiting on the
+// lock) reuse it while its key still matches: the arguments, the contents of every argument
+// that is a file, and the size and time of the ejecta program, the core library and every
+// plugin. A test must only read the shared folder.
+struct SharedRun {
+  CommandResult result;
+  double wall_seconds = 0.0;  // of the run itself, whichever test made it
+  bool reused = false;
+};
+std::filesystem::path shared_run_dir(const std::string& name);
+SharedRun shared_cli_run(const std::string& name, const std::vector<std::string>& args);
+
 // A fresh, empty folder under the build tree, named after the running test.
 std::filesystem::path scratch_dir();
 // A path inside the source tree ("scenarios/quickstart.yaml").
