@@ -289,7 +289,7 @@ BombardmentScenario load_bombardment_text(const std::string& text, const std::st
     auto p = resolve_map(c, root, "", {{"(bombardment top level)", &schema_of("(bombardment top level)")}}, sections, top)[0];
     s.plugin_paths = p.string_list("plugin_paths");
     out["schema_version"] = top["schema_version"];
-    out["plugin_paths"] = use_plugin_paths(s.plugin_paths, display_name, loader);
+    out["plugin_paths"] = use_plugin_paths(c, root, s.plugin_paths, display_name, loader);
   }
 
   {

@@ -144,7 +144,7 @@ Scenario load_scenario_text_unguarded(const std::string& text, const std::string
     s.schema_version = static_cast<int>(p[0].has("schema_version") ? p[0].integer("schema_version") : 1);
     s.plugin_paths = p[0].string_list("plugin_paths");
     out["schema_version"] = top_out["schema_version"];
-    out["plugin_paths"] = use_plugin_paths(s.plugin_paths, display_name, loader);
+    out["plugin_paths"] = use_plugin_paths(c, root, s.plugin_paths, display_name, loader);
   }
 
   // Domain: open space, or a box periodic along some axes.

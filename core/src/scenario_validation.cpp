@@ -315,17 +315,31 @@ void apply_override(Ctx& c, YAML::Node& root, const std::string& text) {
   c.overrides.push_back({path, text});
 }
 
-YAML::Node use_plugin_paths(const std::vector<std::string>& dirs, const std::string& display_name, PluginLoader& loader) {
+YAML::Node use_plugin_paths(Ctx& c, const YAML::Node& root, const std::vector<std::string>& dirs,
+                            const std::string& display_name, PluginLoader& loader) {
   namespace fs = std::filesystem;
   const fs::path base = fs::path(display_name).parent_path();
+  const YAML::Node list = root.IsMap() ? root["plugin_paths"] : YAML::Node();
   YAML::Node out(YAML::NodeType::Sequence);
-  for (const auto& dir : dirs)
-    out.push_back(fs::absolute(fs::path(dir).is_absolute() ? fs::path(dir) : base / dir).lexically_normal().string());
-  out.SetStyle(YAML::EmitterStyle::Flow);
-  for (auto it = dirs.rbegin(); it != dirs.rend(); ++it) {
-    const fs::path dir(*it);
-    loader.add_search_path(dir.is_absolute() ? dir : base / dir, /*front=*/true);
+  std::vector<fs::path> usable;
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    const YAML::Node at = list.IsSequence() && i < list.size() ? list[i] : list;
+    const std::string path = "plugin_paths[" + std::to_string(i) + "]";
+    if (dirs[i].empty() || dirs[i].find('\0') != std::string::npos) {
+      c.error(at, path, path + ": an empty folder name: give a folder, relative to the scenario file or absolute");
+      continue;
+    }
+    const fs::path dir = fs::path(dirs[i]).is_absolute() ? fs::path(dirs[i]) : base / dirs[i];
+    try {
+      out.push_back(fs::absolute(dir).lexically_normal().string());
+    } catch (const fs::filesystem_error& e) {
+      c.error(at, path, path + ": '" + dirs[i] + "' cannot be used as a folder: " + e.code().message());
+      continue;
+    }
+    usable.push_back(dir);
   }
+  out.SetStyle(YAML::EmitterStyle::Flow);
+  for (auto it = usable.rbegin(); it != usable.rend(); ++it) loader.add_search_path(*it, /*front=*/true);
   return out;
 }
 

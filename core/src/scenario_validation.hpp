@@ -69,7 +69,9 @@ void apply_override(Ctx& c, YAML::Node& root, const std::string& text);
 
 // A scenario's plugin_paths: added in front of the loader's search path (relative to the
 // scenario's folder), and returned absolute for resolved.yaml, which is read from another folder.
-YAML::Node use_plugin_paths(const std::vector<std::string>& dirs, const std::string& display_name, PluginLoader& loader);
+// An empty entry (`plugin_paths: [""]`, or a bare tag) is a problem located at it in `root`.
+YAML::Node use_plugin_paths(Ctx& c, const YAML::Node& root, const std::vector<std::string>& dirs,
+                            const std::string& display_name, PluginLoader& loader);
 
 // The whole file as text, or InputError "cannot read scenario file '...'".
 std::string read_scenario_file(const std::filesystem::path& file);
