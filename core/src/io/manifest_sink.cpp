@@ -16,10 +16,7 @@ ManifestSink::ManifestSink(core::Simulation& sim, RunContext context) : sim_(sim
   sim_.bus().subscribe<core::RunStarted>([this](const core::RunStarted& e) {
     write(e.restarted ? "running (restarted)" : "running", nullptr);
   });
-  sim_.bus().subscribe<core::StepEnded>([this](const core::StepEnded& e) {
-    steps_ = e.step.step;
-    last_ = e.step;
-  });
+  sim_.bus().subscribe<core::StepEnded>([this](const core::StepEnded& e) { last_ = e.step; });
   sim_.bus().subscribe<core::RunEnded>([this](const core::RunEnded& e) { write(e.ok ? "finished" : "failed", &e); });
 }
 
@@ -71,7 +68,7 @@ void ManifestSink::write(const std::string& status, const core::RunEnded* end) c
   j["memory_bytes"] = sim_.store().bytes();
   j["approximations"] = sim_.approximations();
   j["timings_s"] = sim_.timings();
-  j["steps"] = steps_;
+  j["steps"] = last_.step;
   if (end) {
     j["end"] = {{"step", end->step.step}, {"time", end->step.time}, {"reason", end->reason}};
   }

@@ -96,8 +96,7 @@ class ManifestSink {
  private:
   core::Simulation& sim_;
   RunContext ctx_;
-  std::int64_t steps_ = 0;
-  sdk::StepInfo last_;          // the last completed step
+  sdk::StepInfo last_;          // the last completed step (its number is the manifest's "steps")
   mutable bool ended_ = false;  // an end (finished or failed) is in manifest.json
 };
 
