@@ -325,11 +325,15 @@ YAML::Node use_plugin_paths(Ctx& c, const YAML::Node& root, const std::vector<st
   for (std::size_t i = 0; i < dirs.size(); ++i) {
     const YAML::Node at = list.IsSequence() && i < list.size() ? list[i] : list;
     const std::string path = "plugin_paths[" + std::to_string(i) + "]";
-    if (dirs[i].empty() || dirs[i].find('\0') != std::string::npos) {
+    if (dirs[i].empty()) {
       c.error(at, path, path + ": an empty folder name: give a folder, relative to the scenario file or absolute");
       continue;
     }
-    const fs::path dir = fs::path(dirs[i]).is_absolute() ? fs::path(dirs[i]) : base / dirs[i];
+    if (dirs[i].find('\0') != std::string::npos) {
+      c.error(at, path, path + ": the folder name holds a NUL character, which no file name can");
+      continue;
+    }
+    const fs::path dir = base / dirs[i];  // an absolute dirs[i] replaces base
     try {
       out.push_back(fs::absolute(dir).lexically_normal().string());
     } catch (const fs::filesystem_error& e) {

@@ -52,11 +52,12 @@ void check_stored_size(hid_t dset, const std::string& where) {
     throw sdk::InputError(where + " stores " + std::to_string(stored) + " bytes where " + expected +
                           ": the file is damaged");
   };
-  switch (H5Pget_layout(dcpl)) {
+  const H5D_layout_t layout = H5Pget_layout(dcpl);
+  switch (layout) {
     case H5D_CONTIGUOUS:
     case H5D_COMPACT: {
       const hsize_t stored = H5Dget_storage_size(dset), need = element * static_cast<hsize_t>(points);
-      if (stored != need && !(stored == 0 && points > 0 && H5Pget_layout(dcpl) == H5D_CONTIGUOUS))
+      if (stored != need && !(stored == 0 && points > 0 && layout == H5D_CONTIGUOUS))
         damaged(stored, "its shape needs " + std::to_string(need));
       return;  // an unallocated contiguous dataset reads as its fill value
     }
