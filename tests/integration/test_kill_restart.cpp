@@ -116,6 +116,7 @@ TEST(KillRestart, KilledAtAnyMomentEveryFileIsWholeAndTheRunRestartsToTheSameEnd
   // Kill it five times, each a different number of milliseconds after a new checkpoint appeared.
   std::vector<std::string> args = run_args(killed);
   int kills = 0;
+  pid_t last_killed = -1;
   for (int delay_ms : {0, 2, 5, 9, 14}) {
     const auto before = files_like(killed, "checkpoint_", ".h5");
     const pid_t pid = spawn_cli(args);
@@ -134,6 +135,7 @@ TEST(KillRestart, KilledAtAnyMomentEveryFileIsWholeAndTheRunRestartsToTheSameEnd
     std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
     ::kill(pid, SIGKILL);
     waitpid(pid, &status, 0);
+    last_killed = pid;
     if (!WIFSIGNALED(status)) break;  // it had finished
     ++kills;
     expect_complete(killed, "after kill " + std::to_string(kills) + " (" + std::to_string(delay_ms) + " ms)");
@@ -144,13 +146,24 @@ TEST(KillRestart, KilledAtAnyMomentEveryFileIsWholeAndTheRunRestartsToTheSameEnd
   }
   EXPECT_GE(kills, 3) << "the run finished before it could be killed often enough";
 
+  // What a kill in the middle of a write leaves, whether or not these kills happened to: the
+  // killed process's temporaries, in the folder and in analysis/. The restart removes them.
+  ASSERT_GT(last_killed, 0);
+  const std::string suffix = ".tmp." + std::to_string(last_killed);
+  fs::create_directories(killed / "analysis");
+  std::ofstream(killed / ("snapshot_0099.h5" + suffix)) << "half a snapshot";
+  std::ofstream(killed / "analysis" / ("bound-mass.json" + suffix)) << "{\"half";
+
   // The last restart runs to the end, with the uninterrupted run's final state.
   const auto last = run_cli(args);
   ASSERT_EQ(last.exit_code, 0) << show(last);
   expect_complete(killed, "at the end");
-  // A kill mid-write leaves NAME.tmp.PID; the restarted run removes those of dead processes.
+  // The restarted run removed the dead process's temporaries, and said so in its log.
   for (const auto& e : fs::recursive_directory_iterator(killed))
     EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << "left behind: " << e.path();
+  const std::string log = read_text(killed / "run.log");
+  EXPECT_NE(log.find("removed snapshot_0099.h5" + suffix), std::string::npos) << log;
+  EXPECT_NE(log.find("removed bound-mass.json" + suffix), std::string::npos) << log;
   const auto snapshots = files_like(killed, "snapshot_", ".h5");
   ASSERT_EQ(snapshots.size(), ref_snapshots.size());
   EXPECT_EQ(coordinates(snapshots.back()), coordinates(ref_snapshots.back()))
