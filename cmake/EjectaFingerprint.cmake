@@ -1,5 +1,5 @@
 # The SDK hash is part of every plugin's build fingerprint: a plugin compiled against other SDK
-# headers than the running core is refused at load time (see core/src/plugin_loader.cpp).
+# headers than the running core is refused at load time (see core/runtime/src/plugin_loader.cpp).
 file(GLOB_RECURSE _ejecta_sdk_headers CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/sdk/include/ejecta/sdk/*.hpp")
 list(SORT _ejecta_sdk_headers)
 set(_ejecta_sdk_text "")

@@ -5,7 +5,7 @@
 # prints a table and writes output/placer-comparison/placers.{md,csv,json,png}, with each run in
 # output/placer-comparison/<placer>/ (snapshots, diagnostics.csv, manifest.json).
 #
-# What it measures (core/include/ejecta/core/placement_quality.hpp):
+# What it measures (core/tools/include/ejecta/tools/placement_quality.hpp):
 #   - on the nodes as placed: nearest-neighbour spacing (mean, coefficient of variation),
 #     neighbours within each node's kernel support, and the SPH summation density
 #     rho_i = sum_j m_j W(r_ij, h_i) against the hydrostatic profile density the node starts with:

@@ -25,8 +25,8 @@ foreach(_suite unit integration verification)
     endif()
     add_executable(ejecta_${_suite}_tests ${_sources} support/test_support.cpp)
     target_include_directories(ejecta_${_suite}_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/support"
-      "${CMAKE_SOURCE_DIR}/core/src")
-    target_link_libraries(ejecta_${_suite}_tests PRIVATE ejecta_core yaml-cpp hdf5::hdf5
+      "${CMAKE_SOURCE_DIR}/core/cli/src")
+    target_link_libraries(ejecta_${_suite}_tests PRIVATE ejecta_tools ejecta_core yaml-cpp hdf5::hdf5
       spdlog::spdlog nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main ejecta_hot_flags)
     target_compile_definitions(ejecta_${_suite}_tests PRIVATE ${EJECTA_TEST_DEFINES} BOOST_DLL_USE_STD_FS)
     add_dependencies(ejecta_${_suite}_tests ejecta ejecta_plugins ejecta_test_plugins)

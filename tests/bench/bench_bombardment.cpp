@@ -12,7 +12,7 @@
 #include "../../plugins/scaling/ls12_model.hpp"
 #include "../../plugins/scaling/power_law_model.hpp"
 #include "../../plugins/scaling/segmented_power_law.hpp"
-#include "ejecta/core/bombardment.hpp"
+#include "ejecta/tools/bombardment.hpp"
 
 using namespace ejecta;
 namespace sc = ejecta::plugins::scaling;

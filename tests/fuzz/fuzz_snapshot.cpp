@@ -11,7 +11,7 @@
 #include <string>
 
 #include "ejecta/core/io/checkpoint.hpp"
-#include "ejecta/core/verification/run_output.hpp"
+#include "ejecta/tools/verification/run_output.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/particles.hpp"
 

@@ -6,7 +6,7 @@ run("install" COMMAND ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${PREF
 
 # The layout: the program, the core, the in-tree plugins with their manifests, the SDK headers,
 # the CMake package, the template.
-foreach(_f bin/ejecta lib/libejecta_core.so
+foreach(_f bin/ejecta lib/libejecta_core.so lib/libejecta_tools.so
            lib/ejecta/plugins/libejecta-eos-tillotson.so lib/ejecta/plugins/libejecta-eos-tillotson.so.manifest.json
            include/ejecta/sdk/sdk.hpp include/ejecta/sdk/sdk_build.hpp include/ejecta/sdk/eos.hpp
            include/ejecta/sdk/plugin.hpp include/ejecta/sdk/registrar.hpp include/ejecta/sdk/parameters.hpp
@@ -20,7 +20,7 @@ foreach(_f bin/ejecta lib/libejecta_core.so
   endif()
 endforeach()
 # Only the SDK is public: no core headers, no generator template, no test plugins.
-foreach(_f include/ejecta/core include/ejecta/sdk/sdk_build.hpp.in lib/ejecta/plugins/libejecta-test-good.so)
+foreach(_f include/ejecta/core include/ejecta/tools include/ejecta/sdk/sdk_build.hpp.in lib/ejecta/plugins/libejecta-test-good.so)
   if(EXISTS "${PREFIX}/${_f}")
     message(FATAL_ERROR "the install should not contain ${_f}")
   endif()

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "csv.hpp"
-#include "ejecta/core/verification/run_output.hpp"
+#include "ejecta/tools/verification/run_output.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;

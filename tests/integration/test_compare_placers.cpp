@@ -1,5 +1,5 @@
 // `ejecta compare-placers`: builds a small ice sphere with each placer, runs it briefly and
-// compares the placements (core/src/cli/compare_placers_command.cpp). The files it writes, the
+// compares the placements (core/cli/src/compare_placers_command.cpp). The files it writes, the
 // ordering of the measured qualities (a lattice's density scatter is far below random points'),
 // a multi-body scenario cut down to one body (an impactor keeping its matched node count), the
 // user scenario scenarios/placer-comparison.yaml, and the refusals: an unknown placer or body

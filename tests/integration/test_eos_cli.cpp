@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "csv.hpp"
-#include "ejecta/core/plot.hpp"
+#include "ejecta/tools/plot.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "test_support.hpp"
 

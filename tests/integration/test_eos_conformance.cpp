@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "ejecta/core/eos_conformance.hpp"
+#include "ejecta/tools/eos_conformance.hpp"
 #include "ejecta/core/plugin_loader.hpp"
 #include "ejecta/core/registry.hpp"
 #include "ejecta/sdk/error.hpp"

@@ -3,7 +3,7 @@
 // check, or stop with a clear diagnostic: the particle (index and id), field, step, time and
 // value, the last good snapshot kept on disk, exit code 1 and the manifest saying why. Each
 // scenario file says what it tests and what to expect. The Extremes.Guard* tests drive the
-// scheduler's per-step guard (core/src/scheduler.cpp, check_state) with a hydro solver that
+// scheduler's per-step guard (core/runtime/src/scheduler.cpp, check_state) with a hydro solver that
 // wraps the real SPH and breaks one value of one particle at one step.
 #include <gtest/gtest.h>
 
@@ -23,7 +23,7 @@
 #include "ejecta/core/scenario.hpp"
 #include "ejecta/core/scheduler.hpp"
 #include "ejecta/core/simulation.hpp"
-#include "ejecta/core/verification/run_output.hpp"
+#include "ejecta/tools/verification/run_output.hpp"
 #include "ejecta/sdk/constants.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/fields.hpp"

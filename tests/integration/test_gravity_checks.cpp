@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "ejecta/core/verification/run_output.hpp"
+#include "ejecta/tools/verification/run_output.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "ejecta/core/radial_profile.hpp"
-#include "ejecta/core/verification/run_output.hpp"
+#include "ejecta/tools/verification/run_output.hpp"
 #include "test_support.hpp"
 #include "verify_support.hpp"
 

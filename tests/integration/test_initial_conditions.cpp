@@ -13,7 +13,7 @@
 #include "ejecta/core/hydrostatic.hpp"
 #include "ejecta/core/plugin_loader.hpp"
 #include "ejecta/core/registry.hpp"
-#include "ejecta/core/verification/run_output.hpp"
+#include "ejecta/tools/verification/run_output.hpp"
 #include "ejecta/sdk/eos.hpp"
 #include "test_support.hpp"
 #include "verify_support.hpp"

@@ -22,7 +22,7 @@
 #include <thread>
 
 #include "ejecta/core/io/checkpoint.hpp"
-#include "ejecta/core/verification/run_output.hpp"
+#include "ejecta/tools/verification/run_output.hpp"
 #include "ejecta/sdk/particles.hpp"
 #include "test_support.hpp"
 

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "csv.hpp"
-#include "ejecta/core/size_sample.hpp"
+#include "ejecta/tools/size_sample.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "test_support.hpp"
 

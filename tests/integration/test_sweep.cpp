@@ -1,6 +1,6 @@
 // `ejecta sweep`: one scenario run over a grid of settings, a value, its cost and its errors
 // tabulated per run, the Pareto-optimal settings marked, and for one key the value's threshold
-// crossing interpolated (core/src/cli/sweep_command.cpp, sweep_grid.hpp, sweep_pareto.hpp,
+// crossing interpolated (core/cli/src/sweep_command.cpp, sweep_grid.hpp, sweep_pareto.hpp,
 // sweep_runs.cpp, sweep_output.cpp). The runs here use the test plugin's `test-count` pass
 // (tests/plugins/good), whose `particles` value is the node count, on a 10 km gravity-only rock of
 // 3 steps: varying nodes_across gives values known in advance, so the table, the crossing and
@@ -25,8 +25,8 @@
 #include <string>
 #include <vector>
 
-#include "cli/sweep_grid.hpp"
-#include "cli/sweep_pareto.hpp"
+#include "sweep_grid.hpp"
+#include "sweep_pareto.hpp"
 #include "csv.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "test_support.hpp"

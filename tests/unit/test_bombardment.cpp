@@ -1,4 +1,4 @@
-// The bombardment Monte Carlo (core/include/ejecta/core/bombardment.hpp) against closed forms:
+// The bombardment Monte Carlo (core/tools/include/ejecta/tools/bombardment.hpp) against closed forms:
 // with a fixed speed and angle and the power-law outcome model, an impact exceeds k Q*_D exactly
 // when the impactor is larger than a radius r_k, so with a Poisson number of impactors of mean
 // lambda, P(at least one) = 1 - exp(-lambda N(r_k)) and the mean count is lambda N(r_k).
@@ -11,8 +11,8 @@
 #include "../../plugins/scaling/ls12_model.hpp"
 #include "../../plugins/scaling/power_law_model.hpp"
 #include "../../plugins/scaling/segmented_power_law.hpp"
-#include "ejecta/core/bombardment.hpp"
-#include "ejecta/core/random_streams.hpp"
+#include "ejecta/tools/bombardment.hpp"
+#include "ejecta/tools/random_streams.hpp"
 #include "ejecta/sdk/constants.hpp"
 
 namespace {

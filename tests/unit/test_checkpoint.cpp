@@ -9,7 +9,7 @@
 
 #include "ejecta/core/io/checkpoint.hpp"
 #include "ejecta/core/io/snapshot.hpp"
-#include "ejecta/core/verification/run_output.hpp"
+#include "ejecta/tools/verification/run_output.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/fields.hpp"
 #include "ejecta/sdk/particles.hpp"

@@ -1,4 +1,4 @@
-// The Rankine-Hugoniot jump for any EOS (core/src/verification/hugoniot.cpp): against the
+// The Rankine-Hugoniot jump for any EOS (core/tools/src/verification/hugoniot.cpp): against the
 // closed form for the ideal gas, the strong-shock compression limit (gamma + 1)/(gamma - 1), the
 // exact Riemann solver (two equal gases colliding make two shocks whose star state is the
 // Hugoniot state), and the weak-shock limit of a Tillotson solid, where U_s -> c0 = sqrt(A/rho0)
@@ -12,8 +12,8 @@
 
 #include "../../plugins/eos-ideal-gas/ideal_gas_eos.hpp"
 #include "../../plugins/eos-tillotson/tillotson_eos.hpp"
-#include "ejecta/core/verification/hugoniot.hpp"
-#include "ejecta/core/verification/riemann.hpp"
+#include "ejecta/tools/verification/hugoniot.hpp"
+#include "ejecta/tools/verification/riemann.hpp"
 #include "ejecta/sdk/error.hpp"
 
 namespace {

@@ -1,4 +1,4 @@
-// Placement-quality metrics (core/include/ejecta/core/placement_quality.hpp) against values
+// Placement-quality metrics (core/tools/include/ejecta/tools/placement_quality.hpp) against values
 // computed independently here: a simple cubic lattice (spacing, brute-force neighbour counts,
 // the lattice sum of the M4 kernel written out by hand, the surface deficit of a half-space),
 // uniform random points (large density scatter), and settling() on states with known v_rms and
@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "../../plugins/kernels/kernel_catalogue.hpp"
-#include "ejecta/core/placement_quality.hpp"
+#include "ejecta/tools/placement_quality.hpp"
 #include "ejecta/sdk/constants.hpp"
 #include "ejecta/sdk/error.hpp"
 

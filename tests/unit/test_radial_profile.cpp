@@ -1,4 +1,4 @@
-// Radial density profiles (core/include/ejecta/core/radial_profile.hpp): the remapped nodes of a
+// Radial density profiles (core/runtime/include/ejecta/core/radial_profile.hpp): the remapped nodes of a
 // uniform sphere follow the analytic enclosed mass M(<r) (Kolmogorov-Smirnov distance), the
 // density integrates to the body's mass and is the derivative of M(<r), the inverse of M(<r) is
 // the inverse, the cusp's node density stays finite, and bad parameters are refused.

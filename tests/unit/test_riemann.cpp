@@ -1,4 +1,4 @@
-// The exact Riemann solver (core/src/verification/riemann.cpp) against the exact solutions that
+// The exact Riemann solver (core/tools/src/verification/riemann.cpp) against the exact solutions that
 // Toro tabulates ("Riemann Solvers and Numerical Methods for Fluid Dynamics", 3rd ed., Table 4.3:
 // p*, u*, rho*_L, rho*_R to 5-6 figures for his tests 1-5, gamma = 1.4), and against properties
 // any exact solution has: the Rankine-Hugoniot conditions across its shocks, constant entropy and
@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "ejecta/core/verification/riemann.hpp"
+#include "ejecta/tools/verification/riemann.hpp"
 #include "ejecta/sdk/error.hpp"
 
 namespace {

@@ -1,12 +1,12 @@
 // The Sedov-Taylor shock radius and its measurement from particles
-// (core/src/verification/sedov.cpp): the similarity law, and the binned density peak of
+// (core/tools/src/verification/sedov.cpp): the similarity law, and the binned density peak of
 // synthetic particle sets whose peak is known.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-#include "ejecta/core/verification/sedov.hpp"
+#include "ejecta/tools/verification/sedov.hpp"
 #include "ejecta/sdk/error.hpp"
 
 namespace {

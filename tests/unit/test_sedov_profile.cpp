@@ -1,4 +1,4 @@
-// The self-similar Sedov-Taylor profile (core/src/verification/sedov.cpp: SedovProfile), which
+// The self-similar Sedov-Taylor profile (core/tools/src/verification/sedov.cpp: SedovProfile), which
 // `ejecta verify sedov` compares densities with (density_l1): its energy integral gives the
 // tabulated xi0, the shock end satisfies the strong-shock jump, and the density vanishes at the
 // centre.
@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "ejecta/core/verification/sedov.hpp"
+#include "ejecta/tools/verification/sedov.hpp"
 #include "ejecta/sdk/error.hpp"
 
 namespace {

@@ -1,4 +1,4 @@
-// The checks of `ejecta verify` (core/src/verification/checks.cpp) on synthetic run folders:
+// The checks of `ejecta verify` (core/tools/src/verification/checks.cpp) on synthetic run folders:
 // resolved.yaml, snapshots written by the real snapshot writer (with a non-zero Shift, so the
 // reader must subtract it) and diagnostics.csv, built from the reference solutions themselves.
 // Each check must pass on the exact answer and fail on a perturbed one; bad folders are input
@@ -16,10 +16,10 @@
 #include "ejecta/core/io/snapshot.hpp"
 #include "ejecta/core/plugin_loader.hpp"
 #include "ejecta/core/registry.hpp"
-#include "ejecta/core/verification/checks.hpp"
-#include "ejecta/core/verification/hugoniot.hpp"
-#include "ejecta/core/verification/riemann.hpp"
-#include "ejecta/core/verification/sedov.hpp"
+#include "ejecta/tools/verification/checks.hpp"
+#include "ejecta/tools/verification/hugoniot.hpp"
+#include "ejecta/tools/verification/riemann.hpp"
+#include "ejecta/tools/verification/sedov.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/fields.hpp"
 #include "ejecta/sdk/particles.hpp"
