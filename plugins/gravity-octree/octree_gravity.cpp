@@ -112,13 +112,23 @@ OctreeGravity::OctreeGravity(const sdk::Parameters& p) : softening_(p, kLabel) {
     throw sdk::InputError(std::string(kLabel) + ": leaf_size, group_size and rebuild_every must be >= 1");
 }
 
+namespace {
+[[noreturn]] void refuse_plummer() {
+  throw sdk::InputError(std::string(kLabel) +
+                        ": Plummer softening has no compact support, so a tree node never stands "
+                        "for exactly Newtonian pairs; set physics.gravity.softening_kernel to a "
+                        "kernel (auto, cubic-spline, wendland-c2, ...; a cubic-spline eps of 1.4 "
+                        "x a Plummer eps has the same central potential) or use solver: direct");
+}
+}  // namespace
+
+void OctreeGravity::check_scene(const sdk::Parameters&, const sdk::SceneChoices& scene) {
+  if (scene.softening_law == "plummer") refuse_plummer();
+}
+
+// The loader has run check_scene; bind() still refuses, for a solver made outside a scenario.
 void OctreeGravity::bind(const sdk::GravityBindings& bindings) {
-  if (!bindings.softening_kernel)
-    throw sdk::InputError(std::string(kLabel) +
-                          ": Plummer softening has no compact support, so a tree node never stands "
-                          "for exactly Newtonian pairs; set physics.gravity.softening_kernel to a "
-                          "kernel (auto, cubic-spline, wendland-c2, ...; a cubic-spline eps of 1.4 "
-                          "x a Plummer eps has the same central potential) or use solver: direct");
+  if (!bindings.softening_kernel) refuse_plummer();
   kernel_ = bindings.softening_kernel;
 }
 

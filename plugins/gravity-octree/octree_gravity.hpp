@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "ejecta/sdk/gravity.hpp"
+#include "ejecta/sdk/registrar.hpp"
 #include "ejecta/sdk/octree.hpp"
 #include "ejecta/sdk/parameters.hpp"
 #include "ejecta/sdk/particles.hpp"
@@ -68,6 +69,9 @@ class OctreeGravity final : public sdk::Gravity {
  public:
   static constexpr const char* name = "octree";
   static sdk::ParameterSchema schema();
+  // The scene check the loader runs (sdk::SceneCheck): a tree needs a softening law with
+  // compact support, so Plummer is refused with the remedy.
+  static void check_scene(const sdk::Parameters& parameters, const sdk::SceneChoices& scene);
 
   explicit OctreeGravity(const sdk::Parameters& parameters);
 

@@ -14,7 +14,8 @@ void register_all(ejecta::sdk::Registrar& registrar) {
       "criterion), grouped walks, kernel softening",
       OctreeGravity::schema(), [](const ejecta::sdk::Parameters& p) {
         return std::make_unique<OctreeGravity>(p);
-      });
+      },
+      &OctreeGravity::check_scene);
 }
 
 }  // namespace

@@ -617,8 +617,8 @@ GuardRun run_faulty(const std::vector<std::string>& sets) {
   fs::create_directories(g.out);
   io::RunContext ctx{"test_extremes", file.string(), 1, false};
   io::Sinks sinks = io::attach_sinks(sim, ctx);
-  sim.set_run_context(ctx);
   core::Scheduler scheduler(sim);
+  scheduler.set_run_context(ctx);
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);  // as the CLI does for run.threads: ctest runs two tests at once
   try {

@@ -140,3 +140,35 @@ TEST(Layout, TheTopLevelIsTheDesignCards) {
     EXPECT_TRUE(fs::is_directory(kSource / p)) << p;
   EXPECT_FALSE(fs::exists(kSource / "core" / "src")) << "core/src: sources belong to runtime/, tools/ or cli/";
 }
+
+// The scenario loader reads one section per function (scenario.cpp's ScenarioReader): no function
+// of the loader or the initial-conditions stage runs past 120 lines. A function here starts at a
+// line in column 0 (its signature, which may go on over further lines up to the `{` that ends
+// one) and closes with a `}` in column 0.
+TEST(Layout, NoLoaderFunctionIsOver120Lines) {
+  const std::regex signature("^[A-Za-z_].*\\("), not_function("^(namespace|class|struct|enum|union|extern|using|template)\\b");
+  for (const char* file : {"scenario.cpp", "scenario_schema.cpp", "scenario_validation.cpp", "initial_conditions.cpp",
+                           "settling.cpp"}) {
+    std::ifstream in(kSource / "core" / "runtime" / "src" / file);
+    ASSERT_TRUE(in) << file;
+    std::string line, head;
+    int n = 0, candidate = 0, start = 0;
+    for (int at = 1; std::getline(in, line); ++at) {
+      const bool ends_open = line.find_last_not_of(" \t") != std::string::npos && line[line.find_last_not_of(" \t")] == '{';
+      if (start == 0 && candidate == 0 && std::regex_search(line, signature) && !std::regex_search(line, not_function)) {
+        candidate = at;
+        head = line;
+      }
+      if (start == 0 && candidate != 0) {
+        if (ends_open) start = candidate;
+        else if (line.find(';') != std::string::npos) candidate = 0;
+      }
+      if (start != 0 && at > start && line.rfind('}', 0) == 0) {
+        EXPECT_LE(at - start + 1, 120) << file << ":" << start << ": " << head;
+        start = candidate = 0;
+        ++n;
+      }
+    }
+    EXPECT_GT(n, 0) << file << ": no function found (the rule reads nothing)";
+  }
+}

@@ -58,6 +58,7 @@
 #include "ejecta/tools/plot.hpp"
 #include "ejecta/core/plugin_loader.hpp"
 #include "ejecta/core/registry.hpp"
+#include "ejecta/core/initial_conditions.hpp"
 #include "ejecta/core/scenario.hpp"
 #include "ejecta/core/scheduler.hpp"
 #include "ejecta/core/simulation.hpp"
@@ -454,7 +455,7 @@ Subcommand add_compare_placers_command(CLI::App& app) {
             //    at its own lines.
             core::ScenarioOptions user;
             user.overrides = a.sets;
-            const core::Scenario full = core::load_scenario(a.scenario, user, loader);
+            const core::Scenario full = core::resolve_bodies(core::load_scenario(a.scenario, user, loader), loader);
             if (full.bodies.empty()) throw sdk::InputError(a.scenario + ": no bodies");
             int body_index = full.reference_body >= 0 ? full.reference_body : 0;
             if (!a.body.empty()) {
@@ -520,7 +521,7 @@ Subcommand add_compare_placers_command(CLI::App& app) {
               const std::string name = v.rewritten ? a.scenario + " (body " + name_chars + " alone, placer " + p + ")"
                                                    : a.scenario;
               display.push_back(name);
-              scenarios.push_back(core::load_scenario_text(v.text, name, o, loader));
+              scenarios.push_back(core::resolve_bodies(core::load_scenario_text(v.text, name, o, loader), loader));
             }
 
             // The kernel the measurement uses: the scene's hydro kernel (else the softening kernel).
@@ -587,8 +588,8 @@ Subcommand add_compare_placers_command(CLI::App& app) {
               {
                 io::RunContext rc{ctx.command_line, display[k], used_threads, false};
                 io::Sinks sinks = io::attach_sinks(sim, rc);
-                sim.set_run_context(rc);  // settling runs (bodies.NAME.relax) write their output alike
                 core::Scheduler scheduler(sim);
+                scheduler.set_run_context(rc);  // settling runs (bodies.NAME.relax) write their output alike
                 try {
                   const core::RunResult r = scheduler.run();
                   row.steps = r.last.step;

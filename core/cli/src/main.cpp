@@ -72,9 +72,10 @@ int run_command(const ScenarioArgs& a, bool quiet, const std::string& command_li
   const fs::path out = scenario.output.string("directory");
   std::optional<fs::path> restart;
   if (scenario.run.has("restart")) restart = scenario.run.string("restart");
-  const std::string resolved = scenario.resolved_yaml;
-  // Made before the output folder: a scene its components refuse leaves nothing behind.
+  // Made before the output folder: a scene its components refuse leaves nothing behind. The
+  // Simulation resolves the bodies (initial_conditions.hpp), so resolved.yaml comes from it.
   core::Simulation sim(std::move(scenario), loader);
+  const std::string resolved = sim.scenario().resolved_yaml;
   fs::create_directories(out);
   // A killed earlier run's half-written files, in the folder and its analysis/ (analysis_sink.cpp).
   auto stale = io::remove_stale_temporaries(out);
@@ -89,8 +90,8 @@ int run_command(const ScenarioArgs& a, bool quiet, const std::string& command_li
 
   io::RunContext ctx{command_line, a.scenario, used_threads, !quiet && !a.json};
   io::Sinks sinks = io::attach_sinks(sim, ctx);
-  sim.set_run_context(ctx);  // settling runs (bodies.NAME.relax) write their output alike
   core::Scheduler scheduler(sim);
+  scheduler.set_run_context(ctx);  // settling runs (bodies.NAME.relax) write their output alike
   try {
     const core::RunResult r = scheduler.run(restart);
     char line[160];
@@ -123,9 +124,10 @@ int check_command(const ScenarioArgs& a) {
       if (a.threads >= 0) o.overrides.push_back("bombardment.threads=" + std::to_string(a.threads));
       resolved = core::load_bombardment(a.scenario, o, loader).resolved_yaml;
     } else {
-      core::Scenario s = core::load_scenario(a.scenario, a.options(), loader);
-      resolved = s.resolved_yaml;
-      core::Simulation sim(std::move(s), loader);  // components check the fields they read
+      // The initial-conditions stage too: materials, structures and the nodes' placement are
+      // checked as a run would, and resolved.yaml has the scene units' values.
+      core::Simulation sim(core::load_scenario(a.scenario, a.options(), loader), loader);
+      resolved = sim.scenario().resolved_yaml;
     }
     if (a.json)
       std::cout << json{{"valid", true}, {"resolved", resolved}}.dump(2) << "\n";

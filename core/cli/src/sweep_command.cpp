@@ -83,6 +83,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "ejecta/core/initial_conditions.hpp"
 #include "ejecta/core/io/atomic_file.hpp"
 #include "ejecta/core/plugin_loader.hpp"
 #include "ejecta/core/problems.hpp"
@@ -465,7 +466,9 @@ int run_sweep(const Args& a) {
       for (std::size_t j = 0; j < varies.size(); ++j) var.texts.push_back(varies[j].values[idx[j]]);
     }
     try {
-      core::Scenario s = core::load_scenario(a.scenario, core::ScenarioOptions{overrides_of(k, own)}, loader);
+      // Resolved as the run will be (initial_conditions.hpp), so values in t_grav are final.
+      core::Scenario s =
+          core::resolve_bodies(core::load_scenario(a.scenario, core::ScenarioOptions{overrides_of(k, own)}, loader), loader);
       const YAML::Node root = YAML::Load(s.resolved_yaml);
       for (const auto& vary : varies) {
         const auto node = node_at(root, split(vary.key, '.'), 0);

@@ -42,6 +42,19 @@ std::optional<double> to_real(Ctx& c, const YAML::Node& n, const std::string& pa
   return q.value;
 }
 
+// True when `text` is written in a scene unit whose value is not known yet (Ctx::provisional_units:
+// the bodies' densities come from the initial-conditions stage): its range is checked when the
+// scenario is resolved again with the bodies known.
+bool provisional(const Ctx& c, const YAML::Node& n) {
+  if (!c.provisional_units || !n.IsScalar() || parse_plain_number(n.Scalar())) return false;
+  try {
+    (void)sdk::parse_quantity(n.Scalar(), nullptr);
+    return false;
+  } catch (const sdk::InputError&) {
+    return true;  // it parsed with the scene units (to_real succeeded), so it uses one of them
+  }
+}
+
 bool check_range(Ctx& c, const YAML::Node& n, const std::string& path, const ParamSpec& s, double v,
                  const std::string& shown) {
   const bool low = s.min_value && (s.min_exclusive ? !(v > *s.min_value) : !(v >= *s.min_value));
@@ -77,7 +90,7 @@ std::optional<ParamValue> convert(Ctx& c, const YAML::Node& n, const std::string
   switch (s.type) {
     case ParamType::real: {
       auto v = to_real(c, n, path, s);
-      if (!v || !check_range(c, n, path, s, *v, n.Scalar())) return std::nullopt;
+      if (!v || (!provisional(c, n) && !check_range(c, n, path, s, *v, n.Scalar()))) return std::nullopt;
       return ParamValue{*v};
     }
     case ParamType::integer: {
@@ -169,7 +182,7 @@ std::optional<ParamValue> convert(Ctx& c, const YAML::Node& n, const std::string
       for (std::size_t k = 0; k < n.size(); ++k) {
         const std::string at = path + "[" + std::to_string(k) + "]";
         auto x = to_real(c, n[k], at, s);
-        if (x && check_range(c, n[k], at, s, *x, n[k].Scalar())) out.push_back(*x);
+        if (x && (provisional(c, n[k]) || check_range(c, n[k], at, s, *x, n[k].Scalar()))) out.push_back(*x);
         else ok = false;
       }
       if (!ok) return std::nullopt;

@@ -8,6 +8,7 @@
 
 #include "ejecta/core/io/checkpoint.hpp"
 #include "ejecta/core/io/snapshot.hpp"
+#include "ejecta/core/settling.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/log.hpp"
 
@@ -338,7 +339,14 @@ RunResult Scheduler::run_steps(const std::optional<fs::path>& restart, sdk::Step
     sdk::log::info("restarted from " + restart->string() + " at step " + std::to_string(now.step) +
                    ", t = " + num(now.time) + " s");
   } else {
-    sim_.build_initial_conditions();
+    // The settling runs first (settling.hpp): each body that asks, alone in a run of its own.
+    std::vector<SettledBody> settled(sim_.scenario().bodies.size());
+    for (std::size_t b = 0; b < settled.size(); ++b)
+      if (sim_.scenario().bodies[b].relax > 0) {
+        PhaseTimer timer(sim_.timings(), "relaxation");
+        settled[b] = settle_body(sim_, b, context_);
+      }
+    sim_.build_initial_conditions(std::move(settled));
     sim_.setup_components();
     bind_guard();
     sim_.compute_rates(now);

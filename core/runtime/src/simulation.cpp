@@ -2,15 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
+#include "ejecta/core/initial_conditions.hpp"
 #include "ejecta/core/plugin_loader.hpp"
 #include "ejecta/core/problems.hpp"
 #include "ejecta/core/suggest.hpp"
-#include "ejecta/core/scheduler.hpp"
-#include "ejecta/sdk/constants.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/format.hpp"
 #include "ejecta/sdk/log.hpp"
@@ -18,14 +15,16 @@
 namespace ejecta::core {
 
 namespace {
-// Throws the problems found after loading, quoting `file`'s lines with a caret as the loader does.
-[[noreturn]] void throw_with_source(ProblemList& problems, const std::string& file) {
-  if (std::ifstream in(file, std::ios::binary); in) {
-    std::stringstream text;
-    text << in.rdbuf();
-    problems.add_source(file, text.str());
-  }
+// Throws the problems found after loading, quoting the scenario's lines with a caret as the
+// loader does.
+[[noreturn]] void throw_with_source(ProblemList& problems, const Scenario& s) {
+  problems.add_source(s.source.string(), s.source_text);
   throw ScenarioError(problems);
+}
+[[noreturn]] void throw_at(const SourceLocation& where, std::string message, const Scenario& s) {
+  ProblemList problems;
+  problems.add(where, std::move(message));
+  throw_with_source(problems, s);
 }
 }  // namespace
 
@@ -38,8 +37,13 @@ UsedComponent used(const Registry& reg, const std::string& kind, const std::stri
 }
 }  // namespace
 
-Simulation::Simulation(Scenario scenario, PluginLoader& loader)
-    : scenario_(std::move(scenario)), loader_(loader), output_dir_(scenario_.output.string("directory")) {
+Simulation::Simulation(Scenario scenario, PluginLoader& loader) : loader_(loader) {
+  // The initial-conditions stage's first part (initial_conditions.hpp): materials, densities,
+  // structures, scene units, the impact geometry. A settling run gets a scenario already
+  // resolved, and fresh EOS instances (components keep spans into their own store).
+  eos_ = create_materials(scenario, loader_);
+  scenario_ = resolve_bodies(scenario, eos_, loader_);
+  output_dir_ = scenario_.output.string("directory");
   Registry& reg = loader_.registry();
   // Only what the scene names is created, and only the fields someone declares are allocated.
   store_.declare(field::position);
@@ -52,9 +56,9 @@ Simulation::Simulation(Scenario scenario, PluginLoader& loader)
     store_.declare(field::material);
     store_.declare(field::internal_energy);
   }
-  for (auto& m : scenario_.materials) {
-    if (m.eos_instance) m.eos_instance->declare_fields(store_);
-    used_.push_back(used(reg, "eos", m.eos.name));
+  for (std::size_t k = 0; k < scenario_.materials.size(); ++k) {
+    eos_[k]->declare_fields(store_);
+    used_.push_back(used(reg, "eos", scenario_.materials[k].eos.name));
   }
   if (scenario_.gravity) {
     gravity_ = reg.create<sdk::Gravity>(scenario_.gravity->name, scenario_.gravity->params);
@@ -81,9 +85,9 @@ Simulation::Simulation(Scenario scenario, PluginLoader& loader)
     used_.push_back(used(reg, "kernel", scenario_.hydro_kernel));
     hydro_ = reg.create<sdk::Hydro>(scenario_.hydro->name, scenario_.hydro->params);
     sdk::HydroBindings bind{kernel->table(), {}, {}};
-    for (const auto& m : scenario_.materials) {
-      bind.eos.push_back(m.eos_instance);
-      bind.material_names.push_back(m.name);
+    for (std::size_t k = 0; k < scenario_.materials.size(); ++k) {
+      bind.eos.push_back(eos_[k]);
+      bind.material_names.push_back(scenario_.materials[k].name);
     }
     hydro_->bind(std::move(bind));
     hydro_->declare_fields(store_);
@@ -109,7 +113,7 @@ Simulation::Simulation(Scenario scenario, PluginLoader& loader)
     used_.push_back(used(reg, "analysis", a.pass.name));
   }
   if (!stop_problems.empty()) {
-    throw_with_source(stop_problems, scenario_.source.string());
+    throw_with_source(stop_problems, scenario_);
   }
   for (const auto& b : scenario_.bodies) {
     placers_.push_back(reg.create<sdk::Placer>(b.placer.name, b.placer.params));
@@ -119,8 +123,7 @@ Simulation::Simulation(Scenario scenario, PluginLoader& loader)
   // Every field is declared now: components check that what they read exists, so a scene
   // that cannot run is refused before anything is written.
   try {
-    for (const auto& m : scenario_.materials)
-      if (m.eos_instance) m.eos_instance->check_fields(store_);
+    for (const auto& e : eos_) e->check_fields(store_);
     if (gravity_) gravity_->check_fields(store_);
     if (hydro_) hydro_->check_fields(store_);
     for (const auto& c : criteria_) c.criterion->check_fields(store_);
@@ -167,7 +170,7 @@ void Simulation::place_bodies() {
     BodySpec& body = scenario_.bodies[b];
     sdk::Placement placed = placers_[b]->place(request_for(body));
     if (placed.positions.empty())
-      throw sdk::InputError("bodies." + body.name + ": placer '" + body.placer.name + "' placed no nodes");
+      throw_at(body.where, "bodies." + body.name + ": placer '" + body.placer.name + "' placed no nodes", scenario_);
     return placed;
   };
   for (std::size_t b = 0; b < scenario_.bodies.size(); ++b)
@@ -226,7 +229,7 @@ void Simulation::place_bodies() {
                                            ? "; the placer '" + impactor.placer.name + "' cannot reach a closer count at this size"
                                            : "; remove bodies." + impactor.name + ".nodes_across/count to match it "
                                              "automatically, or raise impact.node_mass_ratio_limit"));
-      throw_with_source(problems, impact->where.file);
+      throw_with_source(problems, scenario_);
     }
   }
   for (std::size_t b = 0; b < scenario_.bodies.size(); ++b) {
@@ -237,14 +240,9 @@ void Simulation::place_bodies() {
   }
 }
 
-void Simulation::build_initial_conditions() {
+void Simulation::build_initial_conditions(std::vector<SettledBody> settled) {
   if (placements_.empty()) place_bodies();
-  std::vector<Settled> settled(scenario_.bodies.size());
-  for (std::size_t b = 0; b < scenario_.bodies.size(); ++b)
-    if (scenario_.bodies[b].relax > 0) {
-      PhaseTimer timer(timings_, "relaxation");
-      settled[b] = relax_body(b);
-    }
+  settled.resize(scenario_.bodies.size());
   PhaseTimer timer(timings_, "initial_conditions");
   if (!impact_report_.empty()) sdk::log::info(impact_report_);
   std::size_t total = 0;
@@ -311,83 +309,6 @@ void Simulation::build_initial_conditions() {
   }
 }
 
-// Settling (bodies.NAME.relax): the body alone, at rest at the origin, with the scene's physics
-// and timestep criteria, its velocities damped with tau = relax_damping clock times, for relax
-// clock times; the run is written to <output>/relax/NAME like any run (snapshots, diagnostics,
-// manifest), so the settling can be inspected. The nodes are the ones placed for the main run
-// (the settling run re-places them from the same request: placers are deterministic).
-Simulation::Settled Simulation::relax_body(std::size_t b) {
-  const BodySpec& body = scenario_.bodies[b];
-  Scenario sub = scenario_;
-  Registry& reg = loader_.registry();
-  for (auto& m : sub.materials)  // components keep spans into their store: fresh instances
-    if (m.eos_instance) m.eos_instance = reg.create<sdk::Eos>(m.eos.name, m.eos.params);
-  BodySpec alone = body;
-  alone.position.setZero();
-  alone.velocity.setZero();
-  alone.relax = 0;
-  sub.bodies = {alone};
-  sub.impact.reset();
-  sub.analyses.clear();
-  sub.reference_body = 0;
-  // The clock: the body's gravity time (G rho_bar)^-1/2 (seed A1) or its sound-crossing time
-  // 2R / c_s at the mean density and the body's internal energy.
-  double clock = 1.0 / std::sqrt(sdk::constants::G * body.density);
-  std::string clock_name = "gravity";
-  if (body.relax_sound_clock) {
-    double p = 0, c = 0;
-    scenario_.materials[body.material].eos_instance->evaluate_one(body.density, body.internal_energy, p, c);
-    if (!(c > 0))
-      throw sdk::InputError("bodies." + body.name + ".relax_clock: the sound speed at the mean density is " +
-                            format_real(c) + " m/s; use relax_clock: gravity");
-    clock = 2.0 * body.radius / c;
-    clock_name = "sound-crossing";
-  }
-  const double duration = body.relax * clock, tau = body.relax_damping * clock;
-  sub.run.set("end_time", duration);
-  sub.run.set("checkpoint_every", std::int64_t{0});
-  sub.run.set("max_steps", std::int64_t{1000000000});  // run.max_steps is the main run's
-  sub.output.set("directory", (output_dir_ / "relax" / body.name).string());
-  sub.output.set("snapshot_every", sdk::ParamValue{});
-  sub.source = scenario_.source;
-  sdk::log::info("body " + body.name + ": settling alone for " + format_real(body.relax) + " " + clock_name +
-                 " times (" + sdk::format_number(duration) + " s), damping time " + sdk::format_number(tau) + " s -> " +
-                 sub.output.string("directory"));
-
-  Simulation sim(std::move(sub), loader_);
-  std::filesystem::create_directories(sim.output_dir());
-  io::RunContext ctx = context_;
-  ctx.command_line += (ctx.command_line.empty() ? "" : " ") + std::string("(settling of bodies.") + body.name + ")";
-  io::Sinks sinks = io::attach_sinks(sim, ctx);
-  Scheduler scheduler(sim);
-  scheduler.set_damping(tau);
-  const RunResult r = scheduler.run();
-
-  const auto& st = sim.store();
-  const auto x = st.vec3(field::position.name);
-  const auto v = st.vec3(field::velocity.name);
-  const auto m = st.real(field::mass.name);
-  Settled out;
-  double mass = 0, ek = 0;
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < st.size(); ++i) {
-    mass += m[i];
-    com += m[i] * x[i];
-    ek += 0.5 * m[i] * v[i].squaredNorm();
-  }
-  com /= mass;
-  for (std::size_t i = 0; i < st.size(); ++i) out.positions.push_back(x[i] - com);
-  for (const auto& f : st.fields())
-    if (f.type == sdk::FieldType::real && f.name != field::mass.name) {
-      const auto values = st.real(f.name);
-      out.reals[f.name].assign(values.begin(), values.end());
-    }
-  const double v_esc = std::sqrt(2.0 * sdk::constants::G * mass / body.radius);
-  sdk::log::info("body " + body.name + ": settled after " + std::to_string(r.last.step) + " steps; v_rms / v_esc = " +
-                 sdk::format_number(std::sqrt(2.0 * ek / mass) / v_esc) + " at the end (velocities then set to zero)");
-  return out;
-}
-
 // The Sedov-Taylor point explosion: blast_energy shared by mass among the body's nodes within
 // blast_radius of its centre (or given to the node nearest the centre), as internal energy.
 void Simulation::deposit_blast(const BodySpec& body, std::size_t first, std::size_t end) {
@@ -411,8 +332,9 @@ void Simulation::deposit_blast(const BodySpec& body, std::size_t first, std::siz
     hot.push_back(best);
   }
   if (hot.empty())
-    throw sdk::InputError("bodies." + body.name + ".blast_radius: no node lies within " + format_real(body.blast_radius) +
-                          " m of the body's centre; raise it above the node spacing or leave it unset");
+    throw_at(body.where, "bodies." + body.name + ".blast_radius: no node lies within " + format_real(body.blast_radius) +
+                 " m of the body's centre; raise it above the node spacing or leave it unset",
+             scenario_);
   double mass = 0;
   for (std::size_t i : hot) mass += m[i];
   for (std::size_t i : hot) u[i] += body.blast_energy / mass;
@@ -422,8 +344,7 @@ void Simulation::deposit_blast(const BodySpec& body, std::size_t first, std::siz
 
 void Simulation::setup_components() {
   if (!std::isfinite(scene_.spacing)) scene_.spacing = 0;
-  for (auto& mat : scenario_.materials)
-    if (mat.eos_instance) mat.eos_instance->setup(store_, scene_);
+  for (auto& e : eos_) e->setup(store_, scene_);
   if (gravity_) gravity_->setup(store_, scene_);
   if (hydro_) {
     hydro_->setup(store_, scene_);
@@ -486,8 +407,8 @@ std::vector<std::string> Simulation::approximations() const {
   if (gravity_) add("gravity." + scenario_.gravity->name, *gravity_);
   if (hydro_) add("hydro." + scenario_.hydro->name, *hydro_);
   for (const auto& c : criteria_) add("timestep." + c.name, *c.criterion);
-  for (const auto& m : scenario_.materials)
-    if (m.eos_instance) add("eos." + m.eos.name + " (material " + m.name + ")", *m.eos_instance);
+  for (std::size_t k = 0; k < scenario_.materials.size(); ++k)
+    add("eos." + scenario_.materials[k].eos.name + " (material " + scenario_.materials[k].name + ")", *eos_[k]);
   for (const auto& a : analyses_)
     if (a.pass) add("analysis." + a.spec.pass.name, *a.pass);
   return out;

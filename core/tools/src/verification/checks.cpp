@@ -11,6 +11,7 @@
 #include "ejecta/tools/placement_quality.hpp"
 #include "ejecta/core/plugin_loader.hpp"
 #include "ejecta/core/problems.hpp"
+#include "ejecta/core/initial_conditions.hpp"
 #include "ejecta/core/scenario.hpp"
 #include "ejecta/core/suggest.hpp"
 #include "ejecta/tools/verification/hugoniot.hpp"
@@ -76,7 +77,8 @@ Metric info(const std::string& name, double value) { return metric(name, value, 
 
 struct Run {
   fs::path dir;
-  Scenario scenario;
+  Scenario scenario;  // as it ran: bodies resolved (initial_conditions.hpp)
+  std::vector<std::shared_ptr<sdk::Eos>> eos;  // one per material
   std::vector<fs::path> snapshots;
 };
 
@@ -93,7 +95,9 @@ Run open_run(const fs::path& dir, PluginLoader& loader, const Settings& s) {
   const fs::path resolved = dir / "resolved.yaml";
   if (!fs::is_regular_file(resolved, ec))
     bad(s, "'" + resolved.string() + "' does not exist: is '" + dir.string() + "' the output folder of `ejecta run`?");
-  run.scenario = load_scenario(resolved, {}, loader);
+  const Scenario loaded = load_scenario(resolved, {}, loader);
+  run.eos = create_materials(loaded, loader);
+  run.scenario = resolve_bodies(loaded, run.eos, loader);
   try {
     run.snapshots = snapshot_files(dir);
   } catch (const sdk::InputError& e) {
@@ -368,7 +372,8 @@ CheckResult shock(const fs::path& dir, PluginLoader& loader, const Settings& s) 
   const BodySpec& right = body(run, s, "right");
   const double x0 = planar_interface(run, s, left, right);
   const MaterialSpec& m = material_of(run, s, left);
-  if (!m.eos_instance) bad(s, "material '" + m.name + "' has no equation of state");
+  const sdk::Eos* eos = run.eos.at(static_cast<std::size_t>(left.material)).get();
+  if (!eos) bad(s, "material '" + m.name + "' has no equation of state");
   const double up = 0.5 * (left.velocity.x() - right.velocity.x());
   if (!(up > 0.0) || std::abs(left.velocity.x() + right.velocity.x()) > 1e-9 * up)
     bad(s, "bodies 'left' and 'right' must meet at +u_p and -u_p along x (a symmetric impact), got v_x = " +
@@ -377,7 +382,7 @@ CheckResult shock(const fs::path& dir, PluginLoader& loader, const Settings& s) 
       std::abs(left.internal_energy - right.internal_energy) > 1e-12 * std::abs(left.internal_energy))
     bad(s, "bodies 'left' and 'right' must start in one state (density and internal_energy)");
   const double rho0 = left.density;
-  const HugoniotState h = hugoniot_jump(*m.eos_instance, rho0, left.internal_energy, up);
+  const HugoniotState h = hugoniot_jump(*eos, rho0, left.internal_energy, up);
 
   const Snapshot snap = last_snapshot(run, s);
   require_dataset(snap, snap.density, "Densities");

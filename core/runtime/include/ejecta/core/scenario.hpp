@@ -1,8 +1,13 @@
 #pragma once
 // A scenario: the YAML file a user writes, validated against every declared parameter schema
-// before anything runs, with all defaults made explicit (resolved.yaml).
+// before anything runs, with all defaults made explicit (resolved.yaml). A Scenario is data: the
+// loader validates and resolves, and creates no component and solves nothing. What follows from
+// the bodies' materials (a density from the EOS, a hydrostatic structure, the scene units
+// t_grav and t_ff, the impact geometry) is added by the initial-conditions stage
+// (initial_conditions.hpp), which the Simulation runs.
 #include <Eigen/Core>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -12,7 +17,6 @@
 #include "ejecta/core/problems.hpp"
 #include "ejecta/core/radial_profile.hpp"
 #include "ejecta/sdk/domain.hpp"
-#include "ejecta/sdk/eos.hpp"
 #include "ejecta/sdk/parameters.hpp"
 #include "ejecta/sdk/placer.hpp"
 #include "ejecta/sdk/units.hpp"
@@ -29,11 +33,12 @@ struct ComponentChoice {
 struct MaterialSpec {
   std::string name;
   ComponentChoice eos;
-  std::shared_ptr<sdk::Eos> eos_instance;  // made while validating (gives rho_0)
+  SourceLocation where;  // the material's map, for errors of its EOS
 };
 
 struct BodySpec {
   std::string name;
+  SourceLocation where;  // the body's map, for errors found while building it
   int material = -1;  // index into Scenario::materials, -1 for none
   sdk::BodyShape shape = sdk::BodyShape::sphere;
   double radius = 0.0, density = 0.0, internal_energy = 0.0;  // density: the mean density
@@ -46,8 +51,14 @@ struct BodySpec {
   // Hydrostatic bodies (bodies.NAME.hydrostatic) carry their solved structure; `profile` is then
   // `tabulated` and `density` the structure's mean density.
   HydrostaticMethod hydrostatic = HydrostaticMethod::none;
+  SourceLocation hydrostatic_where;  // of the `hydrostatic` key, for errors solving the structure
+  // Filled by the initial-conditions stage: the solved structure, and it as a density profile.
   std::shared_ptr<const HydrostaticProfile> structure;
-  std::shared_ptr<const DensityProfile> table;  // the structure as a density profile
+  std::shared_ptr<const DensityProfile> table;
+  // No `density` in the file: the initial-conditions stage takes the material's reference
+  // density (0 until then).
+  bool density_from_material = false;
+
   DensityProfile density_profile() const {
     return table ? *table : DensityProfile{profile, radius, density, profile_exponent, scale_radius};
   }
@@ -115,18 +126,32 @@ struct Scenario {
   sdk::UnitTable scene_units;  // t_grav, t_ff of the reference body
   int reference_body = -1;     // the impact's target, else the most massive body
   std::string resolved_yaml;   // every default explicit, SI values; loads back to the same
+  // What the scenario was read from, so that the initial-conditions stage can resolve it again
+  // with the bodies' densities known (values in t_grav and t_ff, resolved.yaml).
+  std::string source_text;
+  std::vector<std::string> overrides;
+  // False until the initial-conditions stage has resolved the bodies: densities from the
+  // materials, hydrostatic structures, scene units, the impact's positions and velocities.
+  // Before that, values written in t_grav or t_ff are placeholders and resolved_yaml is empty.
+  bool bodies_resolved = false;
 };
 
 struct ScenarioOptions {
   std::vector<std::string> overrides;  // "run.end_time=2 t_grav" (--set); CLI flags map here too
 };
 
+// The bodies' densities [kg/m^3] by body name, as the initial-conditions stage found them (from
+// the material's reference density or the hydrostatic structure): a second reading of the
+// scenario with them resolves the scene units and resolved.yaml.
+using BodyDensities = std::map<std::string, double, std::less<>>;
+
 // Throws ScenarioError listing every problem found (unknown keys, missing keys, wrong types,
 // out of range, wrong dimension, unknown component names), each with file:line:column.
 Scenario load_scenario(const std::filesystem::path& file, const ScenarioOptions& options,
                        PluginLoader& loader);
 Scenario load_scenario_text(const std::string& text, const std::string& display_name,
-                            const ScenarioOptions& options, PluginLoader& loader);
+                            const ScenarioOptions& options, PluginLoader& loader,
+                            const BodyDensities* densities = nullptr);
 
 // Validates one component's parameters, given as the text of a YAML map ("{preset: ice}"),
 // against its schema exactly as a scenario would (units, ranges, did-you-mean, defaults filled

@@ -27,6 +27,9 @@ struct Ctx {
   ProblemList problems;
   std::vector<Override> overrides;
   const sdk::UnitTable* units = nullptr;
+  // The scene units in `units` are placeholders (the bodies' densities are not known yet):
+  // values written in them are converted but their ranges are not checked.
+  bool provisional_units = false;
   PluginLoader* loader = nullptr;  // for parameters that name components
 
   SourceLocation where(const YAML::Node& n, const std::string& path) const;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "ejecta/core/io/run_context.hpp"
 #include "ejecta/core/simulation.hpp"
 
 namespace ejecta::core {
@@ -31,6 +32,8 @@ class Scheduler {
   // Velocity damping dv/dt = -v / tau, applied after each closing kick as v *= exp(-dt/tau):
   // the settling runs of bodies.NAME.relax. 0 (the default): none.
   void set_damping(double tau) { damping_time_ = tau; }
+  // How the settling runs (bodies.NAME.relax) write their output (progress lines, manifest).
+  void set_run_context(const io::RunContext& context) { context_ = context; }
 
  private:
   struct Vote {
@@ -68,6 +71,7 @@ class Scheduler {
   io::CheckpointState state(const sdk::StepInfo& now) const;
 
   Simulation& sim_;
+  io::RunContext context_;
   double end_time_ = 0, snapshot_every_ = 0, dt_max_ = 0, dt_min_ = 0, damping_time_ = 0;
   std::int64_t max_steps_ = 0, checkpoint_every_ = 0;
   std::int64_t snapshot_index_ = 0;     // next snapshot file number

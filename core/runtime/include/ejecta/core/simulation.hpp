@@ -10,7 +10,6 @@
 
 #include "ejecta/core/events.hpp"
 #include "ejecta/core/io/event_bus.hpp"
-#include "ejecta/core/io/sinks.hpp"
 #include "ejecta/core/scenario.hpp"
 #include "ejecta/sdk/analysis.hpp"
 #include "ejecta/sdk/gravity.hpp"
@@ -22,6 +21,13 @@
 namespace ejecta::core {
 
 class PluginLoader;
+
+// The settled state of a body (bodies.NAME.relax; settling.hpp): positions relative to its
+// centre of mass, and every real field of the settling run's store but the masses.
+struct SettledBody {
+  std::vector<Eigen::Vector3d> positions;
+  std::map<std::string, std::vector<double>> reals;
+};
 
 struct NamedCriterion {
   std::string name;
@@ -38,8 +44,10 @@ struct UsedComponent {
 
 class Simulation {
  public:
-  // Creates the components and declares their fields. With `restart` empty, also builds the
-  // initial conditions; otherwise the scheduler restores the store from the checkpoint.
+  // Runs the initial-conditions stage's first part on `scenario` (initial_conditions.hpp: EOS
+  // instances, densities, structures, scene units, the impact geometry), creates the components
+  // and declares their fields. Without run.restart, also places the nodes; otherwise the
+  // scheduler restores the store from the checkpoint.
   Simulation(Scenario scenario, PluginLoader& loader);
   ~Simulation();
 
@@ -54,24 +62,26 @@ class Simulation {
 
   sdk::Gravity* gravity() const { return gravity_.get(); }
   sdk::Hydro* hydro() const { return hydro_.get(); }
+  // The EOS of each material, in Scenario::materials order.
+  const std::vector<std::shared_ptr<sdk::Eos>>& eos() const { return eos_; }
   const std::vector<NamedCriterion>& criteria() const { return criteria_; }
   std::vector<ScheduledAnalysis>& analyses() { return analyses_; }
   const std::vector<UsedComponent>& used_components() const { return used_; }
   // The plugin libraries this process has loaded ("model only what a scene requires": only those
   // whose components the scene names), for the manifest.
   const PluginLoader& loader() const { return loader_; }
+  PluginLoader& loader() { return loader_; }
   std::vector<std::string> approximations() const;
 
-  // Fills the store from the bodies' placements (equal node masses within a body), after
-  // settling the bodies that ask for it (bodies.NAME.relax) each alone in a run of its own.
-  void build_initial_conditions();
+  // Fills the store from the bodies' placements (equal node masses within a body); a body in
+  // `settled` (one entry per body, empty for those not settled; settling.hpp) starts in its
+  // settled state instead.
+  void build_initial_conditions(std::vector<SettledBody> settled = {});
   // The nodes each body's placer gave (made in the constructor unless the run restarts, so a
   // refused placement, such as a node-mass mismatch, stops the run before anything is written).
   const std::vector<sdk::Placement>& placements() const { return placements_; }
   // The impactor's node mass over the target's (scenario().impact; 0 without one or on restart).
   double impact_node_mass_ratio() const { return impact_node_mass_ratio_; }
-  // How the settling runs write their output (their progress lines, manifest); the CLI sets it.
-  void set_run_context(const io::RunContext& context) { context_ = context; }
   // Tells every component the store is ready (again): spans are resolved here.
   void setup_components();
   // Zeroes the accelerations and gathers every physics component's rates.
@@ -89,15 +99,9 @@ class Simulation {
   void deposit_blast(const BodySpec& body, std::size_t first, std::size_t end);
   // Runs the placers and the radial remap; matches the impactor's node mass to the target's.
   void place_bodies();
-  // The settled state of body b, from a damped run of the body alone: positions relative to
-  // its centre of mass, and every real field of the settled store.
-  struct Settled {
-    std::vector<Eigen::Vector3d> positions;
-    std::map<std::string, std::vector<double>> reals;
-  };
-  Settled relax_body(std::size_t b);
-  Scenario scenario_;
   PluginLoader& loader_;
+  std::vector<std::shared_ptr<sdk::Eos>> eos_;  // one per material (Scenario::materials)
+  Scenario scenario_;
   sdk::ParticleStore store_;
   sdk::SceneInfo scene_;
   io::EventBus bus_;
@@ -108,7 +112,6 @@ class Simulation {
   std::vector<ScheduledAnalysis> analyses_;
   std::vector<std::shared_ptr<sdk::Placer>> placers_;  // one per body
   std::vector<sdk::Placement> placements_;             // one per body (empty on restart)
-  io::RunContext context_;
   std::string impact_report_;  // the node-mass match, for the log
   double impact_node_mass_ratio_ = 0.0;
   std::vector<UsedComponent> used_;

@@ -8,6 +8,7 @@
 
 #include "ejecta/core/events.hpp"
 #include "ejecta/core/io/analysis_output.hpp"
+#include "ejecta/core/io/run_context.hpp"
 #include "ejecta/core/io/snapshot.hpp"
 
 namespace ejecta::core {
@@ -15,13 +16,6 @@ class Simulation;
 }
 
 namespace ejecta::io {
-
-struct RunContext {
-  std::string command_line;  // how ejecta was invoked, for the manifest
-  std::string scenario_path;
-  int threads = 0;           // OpenMP threads in effect
-  bool progress = true;      // print progress lines
-};
 
 // snapshot_NNNN.h5 + .xmf on SnapshotDue, and snapshots.xmf (the run as a time series).
 class SnapshotSink {
