@@ -673,15 +673,8 @@ Scenario load_scenario_text_checked(const std::string& text, const std::string& 
                                     const ScenarioOptions& options, PluginLoader& loader,
                                     const BodyDensities* densities) {
   Ctx c;
-  c.file = display_name;
-  c.loader = &loader;
-  c.problems.add_source(display_name, text);
-  YAML::Node root = load_document(c, text, display_name);
-  if (!root.IsMap()) {
-    c.problems.add({display_name, 1, 1, {}}, "a scenario is a map of sections (schema_version, bodies, run, ...)");
-    throw ScenarioError(c.problems);
-  }
-  for (const auto& o : options.overrides) apply_override(c, root, o);
+  const YAML::Node root =
+      open_document(c, text, display_name, loader, options.overrides, "scenario", "schema_version, bodies, run, ...");
   ScenarioReader reader(c, root, loader, densities);
   Scenario s = reader.read();
   if (!c.problems.empty()) throw ScenarioError(c.problems);

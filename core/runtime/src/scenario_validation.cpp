@@ -377,4 +377,19 @@ YAML::Node load_document(Ctx& c, const std::string& text, const std::string& dis
   }
 }
 
+YAML::Node open_document(Ctx& c, const std::string& text, const std::string& display_name, PluginLoader& loader,
+                         const std::vector<std::string>& overrides, const std::string& what,
+                         const std::string& sections) {
+  c.file = display_name;
+  c.loader = &loader;
+  c.problems.add_source(display_name, text);
+  YAML::Node root = load_document(c, text, display_name);
+  if (!root.IsMap()) {
+    c.problems.add({display_name, 1, 1, {}}, "a " + what + " is a map of sections (" + sections + ")");
+    throw ScenarioError(c.problems);
+  }
+  for (const auto& o : overrides) apply_override(c, root, o);
+  return root;
+}
+
 }  // namespace ejecta::core::detail

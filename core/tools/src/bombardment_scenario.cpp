@@ -269,15 +269,8 @@ BombardmentScenario load_bombardment(const fs::path& file, const ScenarioOptions
 BombardmentScenario load_bombardment_text(const std::string& text, const std::string& display_name,
                                           const ScenarioOptions& options, PluginLoader& loader) {
   Ctx c;
-  c.file = display_name;
-  c.loader = &loader;
-  c.problems.add_source(display_name, text);
-  YAML::Node root = load_document(c, text, display_name);
-  if (!root.IsMap()) {
-    c.problems.add({display_name, 1, 1, {}}, "a bombardment scenario is a map of sections (schema_version, bombardment, targets, ...)");
-    throw ScenarioError(c.problems);
-  }
-  for (const auto& o : options.overrides) apply_override(c, root, o);
+  YAML::Node root = open_document(c, text, display_name, loader, options.overrides, "bombardment scenario",
+                                  "schema_version, bombardment, targets, ...");
 
   BombardmentScenario s;
   s.source = display_name;

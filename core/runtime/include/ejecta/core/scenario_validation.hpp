@@ -83,4 +83,11 @@ std::string read_scenario_file(const std::filesystem::path& file);
 // thrown as ScenarioError. `display_name` names the file in messages.
 YAML::Node load_document(Ctx& c, const std::string& text, const std::string& display_name);
 
+// The start every loader shares: `c` set up for `text` (named `display_name`), the document
+// parsed, a non-map refused with "a <what> is a map of sections (<sections>)", the overrides
+// applied.
+YAML::Node open_document(Ctx& c, const std::string& text, const std::string& display_name, PluginLoader& loader,
+                         const std::vector<std::string>& overrides, const std::string& what,
+                         const std::string& sections);
+
 }  // namespace ejecta::core::detail
