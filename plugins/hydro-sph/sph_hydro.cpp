@@ -112,8 +112,9 @@ std::vector<sdk::EvolvedField> SphHydro::evolved_fields() const {
 }
 
 void SphHydro::declare_fields(sdk::ParticleStore& store) {
-  for (const auto* f : {&field::density, &field::internal_energy, &field::pressure, &field::sound_speed,
-                        &field::smoothing_length, &field::internal_energy_rate, &field::signal_speed, &field::material})
+  for (const sdk::FieldSpec* f : std::initializer_list<const sdk::FieldSpec*>{
+           &field::density, &field::internal_energy, &field::pressure, &field::sound_speed, &field::smoothing_length,
+           &field::internal_energy_rate, &field::signal_speed, &field::material})
     store.declare(*f);
   if (!options_.summation) store.declare(field::density_rate);
   if (options_.balsara) {

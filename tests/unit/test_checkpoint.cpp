@@ -52,9 +52,9 @@ sdk::ParticleStore make_store() {
   const auto awkward = awkward_doubles();
   const std::size_t n = awkward.size();
   sdk::ParticleStore s;
-  for (const auto* f : {&sdk::field::position, &sdk::field::velocity, &sdk::field::mass,
-                        &sdk::field::density, &sdk::field::id, &sdk::field::material, &kStress,
-                        &kDrhoDt, &kOddName})
+  for (const sdk::FieldSpec* f : std::initializer_list<const sdk::FieldSpec*>{
+           &sdk::field::position, &sdk::field::velocity, &sdk::field::mass, &sdk::field::density, &sdk::field::id,
+           &sdk::field::material, &kStress, &kDrhoDt, &kOddName})
     s.declare(*f);
   s.resize(n);
   for (std::size_t i = 0; i < n; ++i) {

@@ -44,9 +44,9 @@ double z_of(std::size_t i) { return 1000.0 * static_cast<double>(i) + 0.5; }
 // A hydro store without gravity: no "potential" field.
 sdk::ParticleStore make_store() {
   sdk::ParticleStore s;
-  for (const auto* f : {&sdk::field::position, &sdk::field::velocity, &sdk::field::mass,
-                        &sdk::field::density, &sdk::field::pressure, &sdk::field::id,
-                        &sdk::field::smoothing_length, &kStress, &kDrhoDt})
+  for (const sdk::FieldSpec* f : std::initializer_list<const sdk::FieldSpec*>{
+           &sdk::field::position, &sdk::field::velocity, &sdk::field::mass, &sdk::field::density, &sdk::field::pressure,
+           &sdk::field::id, &sdk::field::smoothing_length, &kStress, &kDrhoDt})
     s.declare(*f);
   s.resize(kN);
   auto pos = s.vec3("position");
@@ -68,8 +68,8 @@ sdk::ParticleStore make_store() {
 // A gravity-only (N-body) store: no smoothing length, so collisionless particles.
 sdk::ParticleStore make_nbody_store() {
   sdk::ParticleStore s;
-  for (const auto* f : {&sdk::field::position, &sdk::field::velocity, &sdk::field::mass,
-                        &sdk::field::id, &sdk::field::potential})
+  for (const sdk::FieldSpec* f : std::initializer_list<const sdk::FieldSpec*>{
+           &sdk::field::position, &sdk::field::velocity, &sdk::field::mass, &sdk::field::id, &sdk::field::potential})
     s.declare(*f);
   s.resize(kN);
   auto pos = s.vec3("position");

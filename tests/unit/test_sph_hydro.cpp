@@ -33,7 +33,8 @@ std::unique_ptr<Lattice> make_lattice(int n, plugins::sph::SphOptions opt, U u_o
   sdk::HydroBindings b{kernel, {std::make_shared<plugins::eos_ideal_gas::IdealGasEos>(gas)}, {"gas"}};
   L->hydro->bind(b);
   auto& s = L->store;
-  for (const auto* f : {&field::position, &field::velocity, &field::acceleration, &field::mass, &field::id})
+  for (const sdk::FieldSpec* f : std::initializer_list<const sdk::FieldSpec*>{
+           &field::position, &field::velocity, &field::acceleration, &field::mass, &field::id})
     s.declare(*f);
   L->hydro->declare_fields(s);
   s.resize(static_cast<std::size_t>(n) * n * n);

@@ -40,9 +40,9 @@ struct Particle {
 
 void write_particles(const fs::path& dir, int index, double time, const std::vector<Particle>& ps) {
   sdk::ParticleStore s;
-  for (const auto* f : {&sdk::field::position, &sdk::field::velocity, &sdk::field::mass, &sdk::field::density,
-                        &sdk::field::pressure, &sdk::field::sound_speed, &sdk::field::smoothing_length,
-                        &sdk::field::id, &sdk::field::body})
+  for (const sdk::FieldSpec* f : std::initializer_list<const sdk::FieldSpec*>{
+           &sdk::field::position, &sdk::field::velocity, &sdk::field::mass, &sdk::field::density, &sdk::field::pressure,
+           &sdk::field::sound_speed, &sdk::field::smoothing_length, &sdk::field::id, &sdk::field::body})
     s.declare(*f);
   s.resize(ps.size());
   auto pos = s.vec3("position");

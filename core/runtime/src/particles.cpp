@@ -1,6 +1,7 @@
 #include "ejecta/sdk/particles.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <map>
 #include <sstream>
 
@@ -17,6 +18,14 @@ const char* type_name(FieldType t) {
     case FieldType::integer: return "integer";
   }
   return "?";
+}
+
+// Layout versions are drawn from one counter for the whole process, so that no two layouts of
+// any stores share a number: a FieldCache that compares versions cannot mistake a new store
+// (perhaps at the address of a destroyed one) for the store it bound.
+std::uint64_t next_layout_version() {
+  static std::atomic<std::uint64_t> last{0};
+  return last.fetch_add(1, std::memory_order_relaxed) + 1;
 }
 }  // namespace
 
@@ -50,7 +59,7 @@ struct ParticleStore::Impl {
   }
 };
 
-ParticleStore::ParticleStore() : impl_(std::make_unique<Impl>()) {}
+ParticleStore::ParticleStore() : impl_(std::make_unique<Impl>()), layout_version_(next_layout_version()) {}
 ParticleStore::~ParticleStore() = default;
 ParticleStore::ParticleStore(ParticleStore&&) noexcept = default;
 ParticleStore& ParticleStore::operator=(ParticleStore&&) noexcept = default;
@@ -71,7 +80,7 @@ void ParticleStore::declare(const FieldSpec& spec) {
     f.reals.assign(n_ * components(spec.type), 0.0);
   impl_->index.emplace(spec.name, impl_->fields.size());
   impl_->fields.push_back(std::move(f));
-  ++layout_version_;
+  layout_version_ = next_layout_version();
 }
 
 bool ParticleStore::has(std::string_view name) const { return impl_->index.contains(name); }
@@ -100,7 +109,7 @@ void ParticleStore::resize(std::size_t n) {
     f.reals = std::move(grown);
   }
   n_ = n;
-  ++layout_version_;
+  layout_version_ = next_layout_version();
 }
 
 std::span<double> ParticleStore::real(std::string_view name) {
@@ -144,7 +153,7 @@ void ParticleStore::permute(const std::vector<std::size_t>& order) {
     if (f.spec.type == FieldType::integer) {
       itmp.resize(n_);
       for (std::size_t i = 0; i < n_; ++i) itmp[i] = f.integers[order[i]];
-      f.integers.swap(itmp);
+      std::copy(itmp.begin(), itmp.end(), f.integers.begin());  // in place: spans stay valid
       continue;
     }
     for (int k = 0; k < components(f.spec.type); ++k) {

@@ -39,8 +39,11 @@ class EJECTA_API Component {
   // written: throw InputError when a field this component reads is missing (a criterion that
   // needs a solver the scene does not have). The store is not allocated yet.
   virtual void check_fields(const ParticleStore& /*store*/) const {}
-  // Called once the store is allocated and holds the initial conditions, and again whenever
-  // its layout changes: resolve spans here.
+  // Called once per run, when the store is allocated and holds the initial conditions (or the
+  // state of the checkpoint a run restarts from), before the first step. The core does not
+  // change the store's layout during a run, but a component may be handed another store
+  // (`ejecta analyze`, tests) and is not told again: keep spans in a FieldCache (particles.hpp),
+  // which resolves them here or at first use and again when layout_version() changes.
   virtual void setup(ParticleStore& /*store*/, const SceneInfo& /*scene*/) {}
   // A one-line summary of any approximation in effect, for the run manifest ("" if none); the
   // manifest prefixes it with the component's kind and name.

@@ -2,7 +2,16 @@
 // Particle fields are declared by name by the components that need them; a field nobody
 // declares is never allocated. The standard fields below carry the names that snapshots use
 // (SWIFT/GADGET conventions, so yt, h5py and ParaView read them).
+//
+// A field declaration is typed: sdk::Field<T> is a FieldSpec whose element type T (double,
+// Vec3 or std::int64_t) is fixed at compile time, so ParticleStore::get(field) returns the
+// matching span (std::span<double>, Vec3Span, std::span<std::int64_t>) and using a vec3 field
+// as a real one does not compile. Declare a component's own fields the same way:
+//   inline const sdk::Field<double> my_field{"my_field", sdk::dim::none, "", "What it holds"};
+// FieldSpec stays the untyped description (store.fields(), writers, checkpoints).
+#include <cstdint>
 #include <string>
+#include <utility>
 
 #include "ejecta/sdk/units.hpp"
 
@@ -26,48 +35,69 @@ struct FieldSpec {
   std::string description;
 };
 
+// The element type of a vector field (three doubles per particle, three arrays x, y, z): a tag
+// for Field<Vec3>; the values are read through Vec3Span (particles.hpp).
+struct Vec3 {};
+
+// The FieldType of each element type a typed declaration may carry.
+template <class T>
+struct FieldTypeOf;
+template <>
+struct FieldTypeOf<double> {
+  static constexpr FieldType value = FieldType::real;
+};
+template <>
+struct FieldTypeOf<Vec3> {
+  static constexpr FieldType value = FieldType::vec3;
+};
+template <>
+struct FieldTypeOf<std::int64_t> {
+  static constexpr FieldType value = FieldType::integer;
+};
+
+// A field declaration whose type is part of its C++ type. It is a FieldSpec (store.declare
+// takes it as one, field.name is its name); declare them const, so the type cannot change.
+template <class T>
+struct Field : FieldSpec {
+  using element_type = T;
+  Field(std::string name_, Dimension dimension_, std::string output_name_, std::string description_)
+      : FieldSpec{std::move(name_), FieldTypeOf<T>::value, std::move(dimension_), std::move(output_name_),
+                  std::move(description_)} {}
+};
+
 namespace field {
-inline const FieldSpec position{"position", FieldType::vec3, dim::length, "Coordinates",
-                                "Position of the particle"};
-inline const FieldSpec velocity{"velocity", FieldType::vec3, dim::speed, "Velocities",
-                                "Velocity of the particle"};
-inline const FieldSpec acceleration{"acceleration", FieldType::vec3, dim::acceleration,
-                                    "Accelerations", "Total acceleration of the particle"};
-inline const FieldSpec mass{"mass", FieldType::real, dim::mass, "Masses", "Mass of the particle"};
-inline const FieldSpec id{"id", FieldType::integer, dim::none, "ParticleIDs",
-                          "Unique, stable particle identifier"};
-inline const FieldSpec material{"material", FieldType::integer, dim::none, "MaterialIDs",
-                                "Index of the particle's material in the scenario"};
-inline const FieldSpec body{"body", FieldType::integer, dim::none, "BodyIDs",
-                            "Index of the body the particle started in"};
-inline const FieldSpec potential{"potential", FieldType::real, dim::specific_potential,
-                                 "Potentials", "Gravitational potential per unit mass"};
-inline const FieldSpec gravity_acceleration{"gravity_acceleration", FieldType::vec3,
-                                            dim::acceleration, "GravityAccelerations",
-                                            "Gravitational part of the acceleration"};
-inline const FieldSpec density{"density", FieldType::real, dim::density, "Densities",
-                               "Mass density"};
-inline const FieldSpec internal_energy{"internal_energy", FieldType::real, dim::specific_energy,
-                                       "InternalEnergies", "Specific internal energy"};
-inline const FieldSpec pressure{"pressure", FieldType::real, dim::pressure, "Pressures",
-                                "Pressure"};
-inline const FieldSpec sound_speed{"sound_speed", FieldType::real, dim::speed, "SoundSpeeds",
-                                   "Sound speed"};
-inline const FieldSpec smoothing_length{"smoothing_length", FieldType::real, dim::length,
-                                        "SmoothingLengths", "SPH smoothing length h"};
+inline const Field<Vec3> position{"position", dim::length, "Coordinates", "Position of the particle"};
+inline const Field<Vec3> velocity{"velocity", dim::speed, "Velocities", "Velocity of the particle"};
+inline const Field<Vec3> acceleration{"acceleration", dim::acceleration, "Accelerations",
+                                      "Total acceleration of the particle"};
+inline const Field<double> mass{"mass", dim::mass, "Masses", "Mass of the particle"};
+inline const Field<std::int64_t> id{"id", dim::none, "ParticleIDs", "Unique, stable particle identifier"};
+inline const Field<std::int64_t> material{"material", dim::none, "MaterialIDs",
+                                         "Index of the particle's material in the scenario"};
+inline const Field<std::int64_t> body{"body", dim::none, "BodyIDs", "Index of the body the particle started in"};
+inline const Field<double> potential{"potential", dim::specific_potential, "Potentials",
+                                     "Gravitational potential per unit mass"};
+inline const Field<Vec3> gravity_acceleration{"gravity_acceleration", dim::acceleration, "GravityAccelerations",
+                                              "Gravitational part of the acceleration"};
+inline const Field<double> density{"density", dim::density, "Densities", "Mass density"};
+inline const Field<double> internal_energy{"internal_energy", dim::specific_energy, "InternalEnergies",
+                                           "Specific internal energy"};
+inline const Field<double> pressure{"pressure", dim::pressure, "Pressures", "Pressure"};
+inline const Field<double> sound_speed{"sound_speed", dim::speed, "SoundSpeeds", "Sound speed"};
+inline const Field<double> smoothing_length{"smoothing_length", dim::length, "SmoothingLengths",
+                                            "SPH smoothing length h"};
 // Rates and auxiliary hydro fields. Rates are not written to snapshots (checkpoints hold every
 // field, so a restart continues bit for bit).
-inline const FieldSpec density_rate{"density_rate", FieldType::real, dim::density / dim::time, "",
-                                    "d(rho)/dt from the continuity equation"};
-inline const FieldSpec internal_energy_rate{"internal_energy_rate", FieldType::real,
-                                            dim::specific_energy / dim::time, "",
-                                            "du/dt from the SPH energy equation"};
-inline const FieldSpec signal_speed{"signal_speed", FieldType::real, dim::speed, "MaxSignalSpeeds",
-                                    "Largest pairwise signal speed over the neighbours (Courant step)"};
-inline const FieldSpec balsara{"balsara", FieldType::real, dim::none, "BalsaraSwitches",
-                               "Balsara factor |div v| / (|div v| + |curl v| + eps c/h) limiting viscosity in shear"};
-inline const FieldSpec velocity_divergence{"velocity_divergence", FieldType::real, dim::none / dim::time,
-                                           "VelocityDivergences", "SPH estimate of div v"};
+inline const Field<double> density_rate{"density_rate", dim::density / dim::time, "",
+                                        "d(rho)/dt from the continuity equation"};
+inline const Field<double> internal_energy_rate{"internal_energy_rate", dim::specific_energy / dim::time, "",
+                                                "du/dt from the SPH energy equation"};
+inline const Field<double> signal_speed{"signal_speed", dim::speed, "MaxSignalSpeeds",
+                                        "Largest pairwise signal speed over the neighbours (Courant step)"};
+inline const Field<double> balsara{"balsara", dim::none, "BalsaraSwitches",
+                                   "Balsara factor |div v| / (|div v| + |curl v| + eps c/h) limiting viscosity in shear"};
+inline const Field<double> velocity_divergence{"velocity_divergence", dim::none / dim::time, "VelocityDivergences",
+                                               "SPH estimate of div v"};
 }  // namespace field
 
 }  // namespace ejecta::sdk
