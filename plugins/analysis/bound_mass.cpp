@@ -4,13 +4,10 @@
 #include <limits>
 
 #include "ejecta/sdk/constants.hpp"
-#include "ejecta/sdk/fields.hpp"
 #include "ejecta/sdk/format.hpp"
 #include "pass_common.hpp"
 
 namespace ejecta::plugins::analysis {
-
-namespace field = sdk::field;
 
 sdk::ParameterSchema BoundMass::schema() {
   sdk::ParameterSchema s;
@@ -42,14 +39,15 @@ std::string BoundMass::approximations() const {
 }
 
 sdk::AnalysisResult BoundMass::analyse(sdk::ParticleStore& store, const sdk::AnalysisContext& context) {
-  const BoundSet s = find_bound(store, options_);
-  const auto flags = store.integer(bound_field.name);
+  const PassFields& f = fields_.get(store);  // resolved once per store layout
+  const BoundSet s = find_bound(f, options_);
+  const auto flags = flag_.get(store, bound_field).values;
   for (std::size_t i = 0; i < s.bound.size(); ++i) flags[i] = s.bound[i];
 
-  const auto m = store.real(field::mass.name);
+  const auto m = f.m;
   double total = 0, target_bound = 0;
-  const bool has_body = store.has(field::body.name) && context.scene.target_body >= 0;
-  const auto body = has_body ? store.integer(field::body.name) : std::span<const std::int64_t>{};
+  const bool has_body = f.has_body && context.scene.target_body >= 0;
+  const auto body = has_body ? f.body : std::span<const std::int64_t>{};
   for (std::size_t i = 0; i < m.size(); ++i) {
     total += m[i];
     if (has_body && s.bound[i] && body[i] == context.scene.target_body) target_bound += m[i];

@@ -8,6 +8,7 @@
 #include "ejecta/sdk/analysis.hpp"
 #include "ejecta/sdk/parameters.hpp"
 #include "bound_set.hpp"
+#include "pass_fields.hpp"
 
 namespace ejecta::plugins::analysis {
 
@@ -24,6 +25,8 @@ class BoundMass final : public sdk::Analysis {
 
  private:
   BoundOptions options_;
+  sdk::FieldCache<PassFields> fields_;
+  sdk::FieldCache<OutputField> flag_;
 };
 
 }  // namespace ejecta::plugins::analysis

@@ -2,12 +2,9 @@
 
 #include <algorithm>
 
-#include "ejecta/sdk/fields.hpp"
 #include "tree_potential.hpp"
 
 namespace ejecta::plugins::analysis {
-
-namespace field = sdk::field;
 
 namespace {
 
@@ -43,18 +40,18 @@ void summarise(const sdk::ConstVec3Span& x, const sdk::ConstVec3Span& v, std::sp
 
 }  // namespace
 
-BoundSet find_bound(const sdk::ParticleStore& store, const BoundOptions& o) {
+BoundSet find_bound(const PassFields& f, const BoundOptions& o) {
   BoundSet s;
-  const std::size_t n = store.size();
+  const std::size_t n = f.n;
   s.bound.assign(n, 0);
   if (n == 0) return s;
-  const auto x = store.vec3(field::position.name);
-  const auto v = store.vec3(field::velocity.name);
-  const auto m = store.real(field::mass.name);
+  const auto x = f.x;
+  const auto v = f.v;
+  const auto m = f.m;
   std::vector<double> fixed;  // a uniform softening, for stores without smoothing lengths
   std::span<const double> eps;
-  if (store.has(field::smoothing_length.name)) {
-    eps = store.real(field::smoothing_length.name);
+  if (f.has_h) {
+    eps = f.h;
   } else if (o.softening > 0) {
     fixed.assign(n, o.softening);
     eps = fixed;

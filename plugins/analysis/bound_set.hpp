@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 
 #include "ejecta/sdk/particles.hpp"
+#include "pass_fields.hpp"
 
 namespace ejecta::plugins::analysis {
 
@@ -43,6 +44,6 @@ struct BoundSet {
 
 // Reads position, velocity, mass and (when present) smoothing_length. An empty store gives an
 // empty set.
-BoundSet find_bound(const sdk::ParticleStore& store, const BoundOptions& options);
+BoundSet find_bound(const PassFields& fields, const BoundOptions& options);
 
 }  // namespace ejecta::plugins::analysis

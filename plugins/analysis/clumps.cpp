@@ -11,13 +11,11 @@
 
 namespace ejecta::plugins::analysis {
 
-namespace field = sdk::field;
-
 namespace {
 
-const sdk::FieldSpec clump_field{"clump", sdk::FieldType::integer, sdk::dim::none, "ClumpIDs",
-                                 "Rank of the particle's friends-of-friends clump by mass (0: the largest; -1: "
-                                 "below min_members) (analysis clumps)"};
+const sdk::Field<std::int64_t> clump_field{"clump", sdk::dim::none, "ClumpIDs",
+                                           "Rank of the particle's friends-of-friends clump by mass (0: the largest; -1: "
+                                           "below min_members) (analysis clumps)"};
 
 // Union-find with path halving; the root is the smallest index of the set.
 struct DisjointSets {
@@ -107,9 +105,10 @@ sdk::AnalysisResult Clumps::analyse(sdk::ParticleStore& store, const sdk::Analys
   if (!(b > 0))
     throw sdk::InputError("analysis.clumps: the scene gives no node spacing for linking_factor (spacing = " +
                           sdk::format_number(context.scene.spacing) + " m): set analysis.clumps.linking_length");
-  const auto x = store.vec3(field::position.name);
-  const auto v = store.vec3(field::velocity.name);
-  const auto m = store.real(field::mass.name);
+  const PassFields& f = fields_.get(store);  // resolved once per store layout
+  const auto x = f.x;
+  const auto v = f.v;
+  const auto m = f.m;
   const std::vector<std::uint32_t> group = friends_of_friends(x, b);
   const std::size_t n = group.size();
 
@@ -159,7 +158,7 @@ sdk::AnalysisResult Clumps::analyse(sdk::ParticleStore& store, const sdk::Analys
                           cumulative / total, centre.x(), centre.y(), centre.z(), vel.x(), vel.y(), vel.z()});
     ++listed;
   }
-  const auto ids = store.integer(clump_field.name);
+  const auto ids = rank_.get(store, clump_field).values;
   for (std::size_t i = 0; i < n; ++i) ids[i] = rank_of[static_cast<std::size_t>(slot[group[i]])];
 
   auto row = [&](std::size_t r, std::size_t col) { return r < table.rows.size() ? table.rows[r][col] : 0.0; };

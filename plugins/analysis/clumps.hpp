@@ -13,6 +13,7 @@
 // in a clump below min_members.
 #include "ejecta/sdk/analysis.hpp"
 #include "ejecta/sdk/parameters.hpp"
+#include "pass_fields.hpp"
 
 namespace ejecta::plugins::analysis {
 
@@ -32,6 +33,8 @@ class Clumps final : public sdk::Analysis {
  private:
   double linking_length_ = 0, linking_factor_ = 0;
   std::int64_t min_members_ = 1;
+  sdk::FieldCache<PassFields> fields_;
+  sdk::FieldCache<OutputField> rank_;
 };
 
 }  // namespace ejecta::plugins::analysis

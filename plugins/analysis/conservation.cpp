@@ -3,24 +3,21 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "ejecta/sdk/fields.hpp"
 #include "ejecta/sdk/format.hpp"
 
 namespace ejecta::plugins::analysis {
 
-namespace field = sdk::field;
-
-Totals totals_of(const sdk::ParticleStore& store) {
+Totals totals_of(const PassFields& f) {
   Totals t;
-  const std::size_t n = store.size();
+  const std::size_t n = f.n;
   if (n == 0) return t;
-  const auto x = store.vec3(field::position.name);
-  const auto v = store.vec3(field::velocity.name);
-  const auto m = store.real(field::mass.name);
-  const bool has_u = store.has(field::internal_energy.name);
-  const bool has_phi = store.has(field::potential.name);
-  const auto u = has_u ? store.real(field::internal_energy.name) : std::span<const double>{};
-  const auto phi = has_phi ? store.real(field::potential.name) : std::span<const double>{};
+  const auto x = f.x;
+  const auto v = f.v;
+  const auto m = f.m;
+  const bool has_u = f.has_u;
+  const bool has_phi = f.has_phi;
+  const auto u = f.u;
+  const auto phi = f.phi;
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector3d xi = x[i], vi = v[i];
     t.kinetic += 0.5 * m[i] * vi.squaredNorm();
@@ -42,7 +39,7 @@ sdk::ParameterSchema Conservation::schema() {
 }
 
 void Conservation::begin(const sdk::ParticleStore& store, const sdk::AnalysisContext& /*context*/) {
-  reference_ = totals_of(store);
+  reference_ = totals_of(fields_.get(store));
   have_reference_ = true;
 }
 
@@ -51,7 +48,7 @@ std::vector<std::string> Conservation::value_names() const {
 }
 
 sdk::AnalysisResult Conservation::analyse(sdk::ParticleStore& store, const sdk::AnalysisContext& context) {
-  const Totals now = totals_of(store);
+  const Totals now = totals_of(fields_.get(store));
   if (!have_reference_) begin(store, context);  // no t = 0 state was offered: drifts from now
   const Totals& r = reference_;
   const double e_scale = std::abs(r.kinetic) + std::abs(r.internal) + std::abs(r.potential);

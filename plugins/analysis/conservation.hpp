@@ -12,6 +12,7 @@
 
 #include "ejecta/sdk/analysis.hpp"
 #include "ejecta/sdk/parameters.hpp"
+#include "pass_fields.hpp"
 
 namespace ejecta::plugins::analysis {
 
@@ -21,7 +22,7 @@ struct Totals {
   double momentum_scale = 0, angular_momentum_scale = 0;  // sum m |v|, sum m |x x v|
   double energy() const { return kinetic + internal + potential; }
 };
-Totals totals_of(const sdk::ParticleStore& store);
+Totals totals_of(const PassFields& fields);
 
 class Conservation final : public sdk::Analysis {
  public:
@@ -37,6 +38,7 @@ class Conservation final : public sdk::Analysis {
 
  private:
   double warn_above_;
+  sdk::FieldCache<PassFields> fields_;
   bool have_reference_ = false;
   Totals reference_;
 };

@@ -1,6 +1,8 @@
 #pragma once
 // What the analysis passes share: the field bound-mass writes, and the parameters of the
 // potential that bound-mass and radial-profile compute (tree_potential.hpp).
+#include <cstdint>
+
 #include "ejecta/sdk/constants.hpp"
 #include "ejecta/sdk/fields.hpp"
 #include "ejecta/sdk/parameters.hpp"
@@ -8,8 +10,8 @@
 
 namespace ejecta::plugins::analysis {
 
-inline const sdk::FieldSpec bound_field{"bound", sdk::FieldType::integer, sdk::dim::none, "BoundFlags",
-                                        "1 where the particle is bound to the largest remnant (analysis bound-mass)"};
+inline const sdk::Field<std::int64_t> bound_field{"bound", sdk::dim::none, "BoundFlags",
+                                                  "1 where the particle is bound to the largest remnant (analysis bound-mass)"};
 
 inline void add_potential_parameters(sdk::ParameterSchema& s) {
   s.real("theta", sdk::dim::none,

@@ -37,11 +37,12 @@ std::vector<std::string> RadialProfile::value_names() const {
 }
 
 sdk::AnalysisResult RadialProfile::analyse(sdk::ParticleStore& store, const sdk::AnalysisContext& /*context*/) {
-  const BoundSet s = find_bound(store, options_);
-  const std::size_t n = store.size();
-  const auto x = store.vec3(field::position.name);
-  const auto v = store.vec3(field::velocity.name);
-  const auto m = store.real(field::mass.name);
+  const PassFields& pf = fields_.get(store);  // resolved once per store layout
+  const BoundSet s = find_bound(pf, options_);
+  const std::size_t n = pf.n;
+  const auto x = pf.x;
+  const auto v = pf.v;
+  const auto m = pf.m;
   std::vector<double> r(n);
   for (std::size_t i = 0; i < n; ++i) r[i] = (x[i] - s.centre).norm();
 
@@ -71,8 +72,15 @@ sdk::AnalysisResult RadialProfile::analyse(sdk::ParticleStore& store, const sdk:
     std::span<const double> data;
   };
   std::vector<Column> fields;
-  for (const auto* f : {&field::density, &field::pressure, &field::internal_energy})
-    if (store.has(f->name)) fields.push_back({f->name.c_str(), f->dimension, store.real(f->name)});
+  struct Candidate {
+    const sdk::FieldSpec& spec;
+    bool present;
+    std::span<const double> data;
+  };
+  const Candidate candidates[] = {
+      {field::density, pf.has_rho, pf.rho}, {field::pressure, pf.has_P, pf.P}, {field::internal_energy, pf.has_u, pf.u}};
+  for (const Candidate& c : candidates)
+    if (c.present) fields.push_back({c.spec.name.c_str(), c.spec.dimension, c.data});
 
   const auto nb = static_cast<std::size_t>(bins_);
   const std::size_t nf = fields.size();

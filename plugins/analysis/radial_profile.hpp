@@ -10,6 +10,7 @@
 #include "ejecta/sdk/analysis.hpp"
 #include "ejecta/sdk/parameters.hpp"
 #include "bound_set.hpp"
+#include "pass_fields.hpp"
 
 namespace ejecta::plugins::analysis {
 
@@ -27,6 +28,7 @@ class RadialProfile final : public sdk::Analysis {
   std::int64_t bins_ = 24;
   double max_radius_ = 0;  // 0: the farthest bound particle
   bool bound_only_ = true;
+  sdk::FieldCache<PassFields> fields_;
 };
 
 }  // namespace ejecta::plugins::analysis

@@ -49,34 +49,12 @@ DirectGravity::DirectGravity(const sdk::Parameters& parameters) : softening_(par
 
 void DirectGravity::bind(const sdk::GravityBindings& bindings) { kernel_ = bindings.softening_kernel; }
 
-void DirectGravity::declare_fields(sdk::ParticleStore& store) {
-  store.declare(sdk::field::position);
-  store.declare(sdk::field::mass);
-  store.declare(sdk::field::acceleration);
-  store.declare(sdk::field::gravity_acceleration);
-  store.declare(sdk::field::potential);
-}
+void DirectGravity::declare_fields(sdk::ParticleStore& store) { sdk::GravityFields::declare(store); }
 
 void DirectGravity::setup(sdk::ParticleStore& store, const sdk::SceneInfo& scene) {
   softening_.setup(kernel_, store, scene);
   set_up_ = true;
-  resolve_spans(store);
-}
-
-void DirectGravity::resolve_spans(sdk::ParticleStore& store) {
-  const sdk::Vec3Span pos = store.vec3(sdk::field::position.name);
-  x_ = pos.x;
-  y_ = pos.y;
-  z_ = pos.z;
-  m_ = store.real(sdk::field::mass.name).data();
-  acceleration_ = store.vec3(sdk::field::acceleration.name);
-  gravity_acceleration_ = store.vec3(sdk::field::gravity_acceleration.name);
-  potential_ = store.real(sdk::field::potential.name).data();
-  n_ = store.size();
-  store_ = &store;
-  layout_version_ = store.layout_version();
-  eps_.assign(n_, 0.0);
-  rs2_.assign(n_, 0.0);
+  fields_.get(store);
 }
 
 double DirectGravity::softening_length() const { return set_up_ ? softening_.length() : 0.0; }
@@ -88,19 +66,22 @@ std::string DirectGravity::approximations() const {
 
 void DirectGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& /*step*/) {
   if (!set_up_) throw sdk::RuntimeError(std::string(kLabel) + ": compute() called before setup()");
-  // One check per call, not per pair: re-resolve if the store was resized or swapped.
-  if (&store != store_ || store.layout_version() != layout_version_ || store.size() != n_)
-    resolve_spans(store);
-
-  const std::int64_t n = static_cast<std::int64_t>(n_);
+  // One check per call, not per pair: re-resolved if the store was resized or swapped.
+  const sdk::GravityFields& f = fields_.get(store);
+  const double* x = f.position.x;
+  const double* y = f.position.y;
+  const double* z = f.position.z;
+  const std::int64_t n = static_cast<std::int64_t>(f.mass.size());
+  eps_.resize(f.mass.size());
+  rs2_.resize(f.mass.size());
   gravity::Sources src;
-  src.x = x_;
-  src.y = y_;
-  src.z = z_;
-  src.m = m_;
+  src.x = x;
+  src.y = y;
+  src.z = z;
+  src.m = f.mass.data();
   src.n = n;
   if (kernel_) {
-    softening_.fill(store, eps_);
+    softening_.fill(f.smoothing_length, eps_);
     const double support = kernel_->support();
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) rs2_[i] = (support * eps_[i]) * (support * eps_[i]);
@@ -120,9 +101,9 @@ void DirectGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& /*st
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     gravity::Target t;
-    t.x = x_[i];
-    t.y = y_[i];
-    t.z = z_[i];
+    t.x = x[i];
+    t.y = y[i];
+    t.z = z[i];
     t.self = i;
     gravity::Sums s;
     if (kernel_) {
@@ -132,7 +113,8 @@ void DirectGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& /*st
     } else {
       s = plummer_sum(src, t, eps * eps);
     }
-    gravity::store_result(s, G, static_cast<std::size_t>(i), gravity_acceleration_, acceleration_, potential_);
+    gravity::store_result(s, G, static_cast<std::size_t>(i), f.gravity_acceleration, f.acceleration,
+                          f.potential.data());
   }
   last_pair_count_ = n > 1 ? n * (n - 1) : 0;
 }

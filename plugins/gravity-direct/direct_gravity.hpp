@@ -38,23 +38,12 @@ class DirectGravity final : public sdk::Gravity {
   std::int64_t last_pair_count() const { return last_pair_count_; }
 
  private:
-  void resolve_spans(sdk::ParticleStore& store);
-
   sdk::Softening softening_;
   std::optional<sdk::KernelTable> kernel_;  // unset: Plummer
   bool set_up_ = false;
 
-  // Resolved once per layout (setup(), or compute() after a resize): no lookup per pair.
-  const sdk::ParticleStore* store_ = nullptr;
-  std::uint64_t layout_version_ = 0;
-  std::size_t n_ = 0;
-  const double* x_ = nullptr;
-  const double* y_ = nullptr;
-  const double* z_ = nullptr;
-  const double* m_ = nullptr;
-  sdk::Vec3Span acceleration_;
-  sdk::Vec3Span gravity_acceleration_;
-  double* potential_ = nullptr;
+  // Resolved once per layout (setup(), or compute() after a resize): no lookup per step or pair.
+  sdk::FieldCache<sdk::GravityFields> fields_;
   std::vector<double> eps_, rs2_;  // per particle: eps and (support eps)^2
 
   std::int64_t last_pair_count_ = 0;

@@ -122,18 +122,13 @@ void OctreeGravity::bind(const sdk::GravityBindings& bindings) {
   kernel_ = bindings.softening_kernel;
 }
 
-void OctreeGravity::declare_fields(sdk::ParticleStore& store) {
-  store.declare(sdk::field::position);
-  store.declare(sdk::field::mass);
-  store.declare(sdk::field::acceleration);
-  store.declare(sdk::field::gravity_acceleration);
-  store.declare(sdk::field::potential);
-}
+void OctreeGravity::declare_fields(sdk::ParticleStore& store) { sdk::GravityFields::declare(store); }
 
 void OctreeGravity::setup(sdk::ParticleStore& store, const sdk::SceneInfo& scene) {
   if (!kernel_) throw sdk::RuntimeError(std::string(kLabel) + ": setup() called before bind()");
   softening_.setup(kernel_, store, scene);
   set_up_ = true;
+  fields_.get(store);
 }
 
 double OctreeGravity::softening_length() const { return set_up_ ? softening_.length() : 0.0; }
@@ -244,11 +239,12 @@ void OctreeGravity::compute_moments() {
 void OctreeGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& step) {
   if (!set_up_) throw sdk::RuntimeError(std::string(kLabel) + ": compute() called before setup()");
   const std::size_t n = store.size();
-  const sdk::ConstVec3Span pos = std::as_const(store).vec3(sdk::field::position.name);
-  const std::span<const double> mass = std::as_const(store).real(sdk::field::mass.name);
-  sdk::Vec3Span acc = store.vec3(sdk::field::acceleration.name);
-  sdk::Vec3Span grav = store.vec3(sdk::field::gravity_acceleration.name);
-  std::span<double> potential = store.real(sdk::field::potential.name);
+  const sdk::GravityFields& f = fields_.get(store);  // resolved once per layout
+  const sdk::ConstVec3Span pos = f.position;
+  const std::span<const double> mass = f.mass;
+  const sdk::Vec3Span acc = f.acceleration;
+  const sdk::Vec3Span grav = f.gravity_acceleration;
+  const std::span<double> potential = f.potential;
 
   stats_ = {};
   // Rebuilt on steps that are multiples of rebuild_every (by step number, so a run and its
@@ -266,7 +262,7 @@ void OctreeGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& step
   if (n == 0) return;
 
   eps_by_particle_.resize(n);
-  softening_.fill(store, eps_by_particle_);
+  softening_.fill(f.smoothing_length, eps_by_particle_);
   m_.resize(n);
   eps_.resize(n);
   rs2_.resize(n);

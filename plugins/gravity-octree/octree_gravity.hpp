@@ -90,6 +90,7 @@ class OctreeGravity final : public sdk::Gravity {
   sdk::Softening softening_;
   std::optional<sdk::KernelTable> kernel_;
   bool set_up_ = false;
+  sdk::FieldCache<sdk::GravityFields> fields_;  // resolved once per store layout
 
   sdk::Octree tree_;
   std::vector<sdk::Octree::Group> groups_;

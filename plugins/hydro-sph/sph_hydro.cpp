@@ -17,8 +17,8 @@ namespace {
 constexpr const char* kLabel = "hydro.sph";
 namespace field = sdk::field;
 
-const sdk::FieldSpec xsph_field{"xsph_velocity", sdk::FieldType::vec3, sdk::dim::speed, "",
-                                "XSPH correction added to the velocity in the drift"};
+const sdk::Field<sdk::Vec3> xsph_field{"xsph_velocity", sdk::dim::speed, "",
+                                       "XSPH correction added to the velocity in the drift"};
 
 SphOptions options_from(const sdk::Parameters& p) {
   SphOptions o;
@@ -51,6 +51,24 @@ double typical_radius(std::vector<double> r) {
 }
 
 }  // namespace
+
+void SphFields::bind(sdk::ParticleStore& store, const SphOptions& options) {
+  // The particles, as the scheduler moves them.
+  x = store.get(field::position), v = store.get(field::velocity);
+  m = store.get(field::mass), material = store.get(field::material);
+  // The thermodynamic state (P and c from the EOS each step; h and rho kept by constrain()).
+  rho = store.get(field::density), u = store.get(field::internal_energy), h = store.get(field::smoothing_length);
+  P = store.get(field::pressure), c = store.get(field::sound_speed);
+  // What compute() writes for the integrator and the Courant criterion.
+  acceleration = store.get(field::acceleration), du = store.get(field::internal_energy_rate);
+  vsig = store.get(field::signal_speed);
+  if (!options.summation) drho = store.get(field::density_rate);
+  if (options.balsara) {
+    balsara = store.get(field::balsara);
+    divv = store.get(field::velocity_divergence);
+  }
+  if (options.xsph > 0) xsph = store.get(xsph_field);
+}
 
 sdk::ParameterSchema SphHydro::schema() {
   sdk::ParameterSchema s;
@@ -143,9 +161,10 @@ void SphHydro::setup(sdk::ParticleStore& store, const sdk::SceneInfo& scene) {
   if (options_.h_min > h_max_)
     throw sdk::InputError(std::string(kLabel) + ": h_min (" + sdk::format_number(options_.h_min) + " m) is above h_max (" + sdk::format_number(h_max_) + " m)");
   // First smoothing lengths from the initial densities; summation refines them in compute().
-  auto h = store.real(field::smoothing_length.name);
-  const auto m = store.real(field::mass.name);
-  const auto rho = store.real(field::density.name);
+  const SphFields& f = fields_.get(store, options_);
+  const auto h = f.h;
+  const auto m = f.m;
+  const auto rho = f.rho;
   bool fresh = true;  // a restart brings its smoothing lengths along
   for (double v : h)
     if (v > 0) { fresh = false; break; }
@@ -156,9 +175,10 @@ void SphHydro::setup(sdk::ParticleStore& store, const sdk::SceneInfo& scene) {
 }
 
 void SphHydro::tie_h_to_density(sdk::ParticleStore& store) {
-  auto h = store.real(field::smoothing_length.name);
-  auto rho = store.real(field::density.name);
-  const auto m = store.real(field::mass.name);
+  const SphFields& f = fields_.get(store, options_);
+  const auto h = f.h;
+  const auto rho = f.rho;
+  const auto m = f.m;
   const double hmax3 = h_max_ * h_max_ * h_max_, eta = eta_, hmin = options_.h_min, hmax = h_max_;
   const std::size_t n = h.size();
   double lo = std::numeric_limits<double>::infinity();
@@ -176,7 +196,7 @@ void SphHydro::constrain(sdk::ParticleStore& store) {
     tie_h_to_density(store);
     return;
   }
-  const auto h = store.real(field::smoothing_length.name);
+  const auto h = fields_.get(store, options_).h;
   min_h_ = h.empty() ? 0.0 : *std::min_element(h.begin(), h.end());
 }
 
@@ -186,10 +206,11 @@ void SphHydro::constrain(sdk::ParticleStore& store) {
 // to kGrow times the support of the current h; a particle whose root lies beyond is moved to
 // the edge and gathered again in the next round.
 void SphHydro::solve_smoothing_lengths(sdk::ParticleStore& store) {
-  const auto x = store.vec3(field::position.name);
-  const auto m = store.real(field::mass.name);
-  auto h = store.real(field::smoothing_length.name);
-  auto rho = store.real(field::density.name);
+  const SphFields& fields = fields_.get(store, options_);
+  const auto x = fields.x;
+  const auto m = fields.m;
+  const auto h = fields.h;
+  const auto rho = fields.rho;
   const std::size_t n = h.size();
   const sdk::KernelTable& kernel = bindings_.kernel;
   const double support = kernel.support(), eta3 = eta_ * eta_ * eta_, hmin = options_.h_min, hmax = h_max_;
@@ -284,38 +305,31 @@ void SphHydro::solve_smoothing_lengths(sdk::ParticleStore& store) {
   min_h_ = n ? lo : 0.0;
 }
 
-SphArrays SphHydro::arrays(sdk::ParticleStore& store) {
+SphArrays SphHydro::arrays(const SphFields& f) const {
   SphArrays a;
-  a.n = store.size();
-  const auto x = store.vec3(field::position.name);
-  const auto v = store.vec3(field::velocity.name);
-  auto acc = store.vec3(field::acceleration.name);
-  a.x = x.x, a.y = x.y, a.z = x.z;
-  a.vx = v.x, a.vy = v.y, a.vz = v.z;
-  a.m = store.real(field::mass.name).data();
-  a.rho = store.real(field::density.name).data();
-  a.P = store.real(field::pressure.name).data();
-  a.c = store.real(field::sound_speed.name).data();
-  a.h = store.real(field::smoothing_length.name).data();
-  if (options_.balsara) a.balsara = store.real(field::balsara.name).data();
-  a.ax = acc.x, a.ay = acc.y, a.az = acc.z;
-  a.du = store.real(field::internal_energy_rate.name).data();
-  if (!options_.summation) a.drho = store.real(field::density_rate.name).data();
-  a.vsig = store.real(field::signal_speed.name).data();
-  if (options_.xsph > 0) {
-    auto s = store.vec3(xsph_field.name);
-    a.xsph_x = s.x, a.xsph_y = s.y, a.xsph_z = s.z;
-  }
+  a.n = f.m.size();
+  a.x = f.x.x, a.y = f.x.y, a.z = f.x.z;
+  a.vx = f.v.x, a.vy = f.v.y, a.vz = f.v.z;
+  a.m = f.m.data();
+  a.rho = f.rho.data();
+  a.P = f.P.data();
+  a.c = f.c.data();
+  a.h = f.h.data();
+  if (options_.balsara) a.balsara = f.balsara.data();
+  a.ax = f.acceleration.x, a.ay = f.acceleration.y, a.az = f.acceleration.z;
+  a.du = f.du.data();
+  if (!options_.summation) a.drho = f.drho.data();
+  a.vsig = f.vsig.data();
+  if (options_.xsph > 0) a.xsph_x = f.xsph.x, a.xsph_y = f.xsph.y, a.xsph_z = f.xsph.z;
   return a;
 }
 
 void SphHydro::compute(sdk::ParticleStore& store, const sdk::StepInfo& /*step*/) {
   if (options_.summation) solve_smoothing_lengths(store);
-  evaluate_eos_by_material(bindings_.eos, store.integer(field::material.name), store.real(field::density.name),
-                           store.real(field::internal_energy.name), store.real(field::pressure.name),
-                           store.real(field::sound_speed.name), eos_scratch_);
-  const auto x = store.vec3(field::position.name);
-  const auto h = store.real(field::smoothing_length.name);
+  const SphFields& f = fields_.get(store, options_);
+  evaluate_eos_by_material(bindings_.eos, f.material, f.rho, f.u, f.P, f.c, eos_scratch_);
+  const auto x = f.x;
+  const auto h = f.h;
   const std::size_t n = h.size();
   const sdk::KernelTable& kernel = bindings_.kernel;
   radius_.resize(n);
@@ -323,16 +337,16 @@ void SphHydro::compute(sdk::ParticleStore& store, const sdk::StepInfo& /*step*/)
   if (n == 0) return;
   search_.build(x, 0.5 * typical_radius(radius_), domain_);
   search_.symmetric(x, radius_, list_);
-  const SphArrays a = arrays(store);
+  const SphArrays a = arrays(f);
   const SphCoefficients k{options_.alpha, options_.beta, options_.xsph};
   const bool periodic = domain_.any_periodic();
   kernel.dispatch([&](auto p) {
     constexpr int P = decltype(p)::value;
     if (options_.balsara) {
-      double* divv = store.real(field::velocity_divergence.name).data();
-      double* f = store.real(field::balsara.name).data();
-      if (periodic) balsara_factors<P, true>(kernel, domain_, list_, a, divv, f);
-      else balsara_factors<P, false>(kernel, domain_, list_, a, divv, f);
+      double* divv = f.divv.data();
+      double* factor = f.balsara.data();
+      if (periodic) balsara_factors<P, true>(kernel, domain_, list_, a, divv, factor);
+      else balsara_factors<P, false>(kernel, domain_, list_, a, divv, factor);
     }
     if (periodic) forces<P, true>(kernel, domain_, list_, a, k);
     else forces<P, false>(kernel, domain_, list_, a, k);

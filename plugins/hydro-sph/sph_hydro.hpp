@@ -5,13 +5,16 @@
 // optional XSPH, and smoothing lengths tied to the density, h = eta (m / rho)^(1/3), limited by
 // h_min and h_max with the density floor rho_min = m / h_max^3 (seed A4). The pair loops live
 // in sph_loops.hpp.
+#include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "ejecta/sdk/hydro.hpp"
 #include "ejecta/sdk/neighbours.hpp"
 #include "ejecta/sdk/parameters.hpp"
+#include "ejecta/sdk/particles.hpp"
 #include "sph_loops.hpp"
 
 namespace ejecta::plugins::sph {
@@ -25,6 +28,17 @@ struct SphOptions {
   double alpha = 1.0, beta = 2.0;
   bool balsara = false;
   double xsph = 0.0;
+};
+
+// The fields the solver reads and writes, bound once per store layout (sdk::FieldCache); those
+// the options leave out (balsara, velocity_divergence, density_rate, the XSPH velocity) stay empty.
+struct SphFields {
+  sdk::ConstVec3Span x, v;
+  sdk::Vec3Span acceleration, xsph;
+  std::span<const double> m;
+  std::span<const std::int64_t> material;
+  std::span<double> rho, u, P, c, h, du, drho, vsig, balsara, divv;
+  void bind(sdk::ParticleStore& store, const SphOptions& options);
 };
 
 class SphHydro final : public sdk::Hydro {
@@ -52,9 +66,10 @@ class SphHydro final : public sdk::Hydro {
  private:
   void solve_smoothing_lengths(sdk::ParticleStore& store);  // summation density
   void tie_h_to_density(sdk::ParticleStore& store);         // continuity density
-  SphArrays arrays(sdk::ParticleStore& store);
+  SphArrays arrays(const SphFields& f) const;
 
   SphOptions options_;
+  sdk::FieldCache<SphFields> fields_;
   sdk::HydroBindings bindings_;
   sdk::Domain domain_;
   double eta_ = 0.0, h_max_ = 0.0, min_h_ = 0.0;

@@ -10,6 +10,7 @@
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/fields.hpp"
 #include "ejecta/sdk/units.hpp"
+#include "particle_id.hpp"
 
 namespace ejecta::plugins::timestep {
 namespace {
@@ -23,11 +24,6 @@ AccelerationCriterionOptions options_from(const sdk::Parameters& p) {
   return o;
 }
 
-// " (id 42)" when the store carries particle ids, for the error message.
-std::string particle_id(const sdk::ParticleStore& store, std::int64_t i) {
-  if (!store.has(sdk::field::id.name)) return {};
-  return " (id " + std::to_string(store.integer(sdk::field::id.name)[static_cast<std::size_t>(i)]) + ")";
-}
 
 }  // namespace
 
@@ -58,6 +54,8 @@ AccelerationCriterion::AccelerationCriterion(const AccelerationCriterionOptions&
                           sdk::format_number(*options_.length) + " m");
 }
 
+void AccelerationFields::bind(const sdk::ParticleStore& store) { acceleration = store.get(sdk::field::acceleration); }
+
 void AccelerationCriterion::declare_fields(sdk::ParticleStore& store) {
   // Declared here too, so that the field exists whoever else is active.
   store.declare(sdk::field::acceleration);
@@ -72,8 +70,8 @@ double AccelerationCriterion::vote(const sdk::ParticleStore& store,
                             "active physics gives none (length_scale = " +
                             sdk::format_number(L) + " m); set timestep.acceleration.length");
 
-  // One lookup per vote (per step), none per particle.
-  const sdk::ConstVec3Span a = store.vec3(sdk::field::acceleration.name);
+  // Resolved once per store layout: no lookup per vote or particle.
+  const sdk::ConstVec3Span a = fields_.get(store).acceleration;
   const auto n = static_cast<std::int64_t>(a.size());
   const double* __restrict ax = a.x;
   const double* __restrict ay = a.y;

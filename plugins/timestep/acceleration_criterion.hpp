@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "ejecta/sdk/parameters.hpp"
+#include "ejecta/sdk/particles.hpp"
 #include "ejecta/sdk/timestep.hpp"
 
 namespace ejecta::plugins::timestep {
@@ -14,6 +15,12 @@ namespace ejecta::plugins::timestep {
 struct AccelerationCriterionOptions {
   double fraction = 0.25;       // dimensionless, 0 < fraction <= 10
   std::optional<double> length; // L [m]; unset: TimestepContext::length_scale
+};
+
+// What a vote reads, bound once per store layout (sdk::FieldCache).
+struct AccelerationFields {
+  sdk::ConstVec3Span acceleration;
+  void bind(const sdk::ParticleStore& store);
 };
 
 class AccelerationCriterion final : public sdk::TimestepCriterion {
@@ -37,6 +44,7 @@ class AccelerationCriterion final : public sdk::TimestepCriterion {
 
  private:
   AccelerationCriterionOptions options_;
+  sdk::FieldCache<AccelerationFields> fields_;
   double last_a_max_ = 0.0;
   double last_length_ = 0.0;
 };

@@ -11,6 +11,7 @@
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/fields.hpp"
 #include "ejecta/sdk/units.hpp"
+#include "particle_id.hpp"
 
 namespace ejecta::plugins::timestep {
 namespace {
@@ -23,11 +24,6 @@ CourantCriterionOptions options_from(const sdk::Parameters& p) {
   return o;
 }
 
-// " (id 42)" when the store carries particle ids, for the error message.
-std::string particle_id(const sdk::ParticleStore& store, std::int64_t i) {
-  if (!store.has(sdk::field::id.name)) return {};
-  return " (id " + std::to_string(store.integer(sdk::field::id.name)[static_cast<std::size_t>(i)]) + ")";
-}
 
 // A signal speed that can neither vote nor abstain: NaN, infinite or negative.
 bool bad_signal_speed(double v) { return !(std::isfinite(v) && v >= 0.0); }
@@ -61,8 +57,13 @@ void CourantCriterion::declare_fields(sdk::ParticleStore& /*store*/) {
   // Nothing: the hydro solver declares smoothing_length and signal_speed (see setup).
 }
 
+void CourantFields::bind(const sdk::ParticleStore& store) {
+  smoothing_length = store.get(sdk::field::smoothing_length);
+  signal_speed = store.get(sdk::field::signal_speed);
+}
+
 void CourantCriterion::check_fields(const sdk::ParticleStore& store) const {
-  if (!store.has(sdk::field::smoothing_length.name) || !store.has(sdk::field::signal_speed.name))
+  if (!store.has(sdk::field::smoothing_length) || !store.has(sdk::field::signal_speed))
     throw sdk::InputError(std::string(kLabel) +
                           ": needs a hydro solver (physics.hydro): the signal speed comes from it");
 }
@@ -71,9 +72,10 @@ void CourantCriterion::setup(sdk::ParticleStore& store, const sdk::SceneInfo& /*
 
 double CourantCriterion::vote(const sdk::ParticleStore& store,
                               const sdk::TimestepContext& /*ctx*/) {
-  // One lookup per vote (per step), none per particle.
-  const std::span<const double> h_span = store.real(sdk::field::smoothing_length.name);
-  const std::span<const double> v_span = store.real(sdk::field::signal_speed.name);
+  // Resolved once per store layout: no lookup per vote or particle.
+  const CourantFields& f = fields_.get(store);
+  const std::span<const double> h_span = f.smoothing_length;
+  const std::span<const double> v_span = f.signal_speed;
   const auto n = static_cast<std::int64_t>(v_span.size());
   const double* __restrict h = h_span.data();
   const double* __restrict v_sig = v_span.data();

@@ -5,13 +5,22 @@
 // the largest pairwise signal speed over the neighbours (Monaghan 1997, J. Comput. Phys. 136,
 // 298), which already carries the artificial viscosity's contribution. Both fields are written
 // by the hydro solver (physics.hydro) in every compute(); this criterion only reads them.
+#include <span>
+
 #include "ejecta/sdk/parameters.hpp"
+#include "ejecta/sdk/particles.hpp"
 #include "ejecta/sdk/timestep.hpp"
 
 namespace ejecta::plugins::timestep {
 
 struct CourantCriterionOptions {
   double factor = 0.3;  // Courant number C, dimensionless, 0 < C <= 1
+};
+
+// What a vote reads, bound once per store layout (sdk::FieldCache).
+struct CourantFields {
+  std::span<const double> smoothing_length, signal_speed;
+  void bind(const sdk::ParticleStore& store);
 };
 
 class CourantCriterion final : public sdk::TimestepCriterion {
@@ -45,6 +54,7 @@ class CourantCriterion final : public sdk::TimestepCriterion {
 
  private:
   CourantCriterionOptions options_;
+  sdk::FieldCache<CourantFields> fields_;
   double last_crossing_time_ = 0.0;
 };
 

@@ -33,6 +33,11 @@ GravityDensityCriterion::GravityDensityCriterion(const sdk::Parameters& p) {
   if (p.has("density")) options_.density = p.real("density");
 }
 
+void GravityDensityFields::bind(const sdk::ParticleStore& store, DensitySource source) {
+  density = store.get(sdk::field::density);
+  if (source == DensitySource::mean) mass = store.get(sdk::field::mass);
+}
+
 double GravityDensityCriterion::vote(const sdk::ParticleStore& store, const sdk::TimestepContext& ctx) {
   double rho = 0;
   if (options_.density) {
@@ -40,15 +45,16 @@ double GravityDensityCriterion::vote(const sdk::ParticleStore& store, const sdk:
   } else if (options_.source == DensitySource::scene) {
     rho = ctx.scene.mean_density;
   } else {
-    if (!store.has(sdk::field::density.name))
+    if (!store.has(sdk::field::density))
       throw sdk::RuntimeError("timestep.gravity-density: density_from = " +
                               std::string(options_.source == DensitySource::maximum ? "maximum" : "mean") +
                               " needs particle densities, and this scene has none (no hydro); use density_from: scene");
-    const auto d = store.real(sdk::field::density.name);
+    const GravityDensityFields& f = fields_.get(store, options_.source);  // once per store layout
+    const auto d = f.density;
     if (options_.source == DensitySource::maximum) {
       for (double v : d) rho = std::max(rho, v);
     } else {
-      const auto m = store.real(sdk::field::mass.name);
+      const auto m = f.mass;
       double mass = 0, sum = 0;
       for (std::size_t i = 0; i < d.size(); ++i) {
         sum += m[i] * d[i];

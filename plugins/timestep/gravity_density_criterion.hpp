@@ -5,9 +5,11 @@
 // sheet of ejecta mixes high and low densities (then A2, timestep.acceleration, is the one to use);
 // `density_from` chooses which density stands for rho.
 #include <optional>
+#include <span>
 #include <string>
 
 #include "ejecta/sdk/parameters.hpp"
+#include "ejecta/sdk/particles.hpp"
 #include "ejecta/sdk/timestep.hpp"
 
 namespace ejecta::plugins::timestep {
@@ -26,6 +28,13 @@ struct GravityDensityOptions {
   std::optional<double> density;  // a fixed rho [kg m^-3]; overrides `density_from`
 };
 
+// What a vote reads when the density comes from the particles, bound once per store layout
+// (sdk::FieldCache): the mass only for the mass-weighted mean.
+struct GravityDensityFields {
+  std::span<const double> density, mass;
+  void bind(const sdk::ParticleStore& store, DensitySource source);
+};
+
 class GravityDensityCriterion final : public sdk::TimestepCriterion {
  public:
   static constexpr const char* name = "gravity-density";
@@ -40,6 +49,7 @@ class GravityDensityCriterion final : public sdk::TimestepCriterion {
 
  private:
   GravityDensityOptions options_;
+  sdk::FieldCache<GravityDensityFields> fields_;
 };
 
 }  // namespace ejecta::plugins::timestep

@@ -68,9 +68,9 @@ sdk::ParticleStore store_of(const core::verification::Snapshot& s) {
   store.resize(n);
   if (s.velocity[0].empty() && n > 0)
     throw sdk::InputError("snapshot '" + s.path.string() + "' has no Velocities dataset");
-  auto x = store.vec3(field::position.name);
-  auto v = store.vec3(field::velocity.name);
-  auto m = store.real(field::mass.name);
+  auto x = store.get(field::position);
+  auto v = store.get(field::velocity);
+  auto m = store.get(field::mass);
   for (std::size_t i = 0; i < n; ++i) {
     x.set(i, {s.position[0][i], s.position[1][i], s.position[2][i]});
     v.set(i, {s.velocity[0][i], s.velocity[1][i], s.velocity[2][i]});

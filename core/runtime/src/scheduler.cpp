@@ -74,19 +74,19 @@ void Scheduler::bind_guard() {
   auto& store = sim_.store();
   GuardFields g;
   g.n = store.size();
-  g.id = store.integer(field::id.name).data();
-  g.mass = store.real(field::mass.name).data();
+  g.id = store.get(field::id).data();
+  g.mass = store.get(field::mass).data();
   int k = 0;
-  for (const std::string* name : {&field::position.name, &field::velocity.name, &field::acceleration.name}) {
-    const auto f = store.vec3(*name);
+  for (const sdk::Field<sdk::Vec3>* vec : {&field::position, &field::velocity, &field::acceleration}) {
+    const auto f = store.get(*vec);
     g.vec[k++] = f.x, g.vec[k++] = f.y, g.vec[k++] = f.z;
   }
   if (sdk::Hydro* hydro = sim_.hydro()) {
     // Where a hydro solver runs, density (evolved or summed) and smoothing length are its state
     // and must stay positive; the SPH floors (rho_min = m / h_max^3, h <= h_max) keep them so,
     // so a zero or negative value means something upstream broke.
-    if (store.has(field::density.name)) g.density = store.real(field::density.name).data();
-    if (store.has(field::smoothing_length.name)) g.smoothing_length = store.real(field::smoothing_length.name).data();
+    if (store.has(field::density)) g.density = store.get(field::density).data();
+    if (store.has(field::smoothing_length)) g.smoothing_length = store.get(field::smoothing_length).data();
     for (const auto& e : hydro->evolved_fields())
       if (e.value != field::density.name || !g.density) {
         g.evolved.push_back(store.real(e.value).data());
@@ -353,9 +353,9 @@ RunResult Scheduler::run_steps(const std::optional<fs::path>& restart, sdk::Step
 
   const auto wall0 = std::chrono::steady_clock::now();
   std::string reason;
-  auto x = store.vec3(field::position.name);
-  auto v = store.vec3(field::velocity.name);
-  auto a = store.vec3(field::acceleration.name);
+  auto x = store.get(field::position);
+  auto v = store.get(field::velocity);
+  auto a = store.get(field::acceleration);
   const std::size_t n = store.size();
   // Scalars the hydro evolves (u; rho with the continuity equation), kicked and predicted with
   // the velocities: `half` holds each at the half step between the two kicks.

@@ -70,7 +70,7 @@ void Softening::setup(const std::optional<KernelTable>& kernel, const ParticleSt
     if (!kernel)
       throw InputError(label_ + ": adaptive_softening needs a kernel softening law (physics.gravity."
                        "softening_kernel: auto or a kernel name), not plummer");
-    if (!store.has(field::smoothing_length.name))
+    if (!store.has(field::smoothing_length))
       throw InputError(label_ + ": adaptive_softening follows the smoothing lengths, and this scene has "
                        "none (no physics.hydro); remove it or add hydro");
     from_h_ = true;
@@ -89,11 +89,17 @@ void Softening::setup(const std::optional<KernelTable>& kernel, const ParticleSt
 }
 
 void Softening::fill(const ParticleStore& store, std::span<double> eps) {
+  fill(from_h_ ? store.get(field::smoothing_length) : std::span<const double>{}, eps);
+}
+
+void Softening::fill(std::span<const double> h, std::span<double> eps) {
   if (!from_h_) {
     std::fill(eps.begin(), eps.end(), length_);
     return;
   }
-  const std::span<const double> h = store.real(field::smoothing_length.name);
+  if (h.size() != eps.size())
+    throw RuntimeError(label_ + ": " + std::to_string(h.size()) + " smoothing lengths for " +
+                       std::to_string(eps.size()) + " particles");
   const double f = factor_in_use_;
   double smallest = std::numeric_limits<double>::infinity();
   bool bad = false;

@@ -12,7 +12,7 @@ namespace {
 // A cube holding every particle with a 5 % margin, and the shift that puts it at [0, L]^3:
 // yt's SWIFT frontend takes the domain as [0, BoxSize] and drops particles outside it.
 void fit_box(const sdk::ParticleStore& store, SnapshotInfo& info) {
-  const auto x = store.vec3(sdk::field::position.name);
+  const auto x = store.get(sdk::field::position);
   if (x.n == 0) {
     info.box_size = 1.0;
     return;

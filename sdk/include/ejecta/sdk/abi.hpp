@@ -13,8 +13,10 @@
 // warnings); begin/save/restore/value_names; SceneInfo names the target body.
 // 5.0: ParamValue gains std::vector<double> (ParamType::real_list); the kinds "scaling"
 // (OutcomeModel) and "size-distribution" (SizeDistribution).
+// 5.1: typed field declarations (sdk::Field<T>, ParticleStore::get, FieldCache, GravityFields)
+// and Softening::fill from a span of smoothing lengths.
 #define EJECTA_ABI_MAJOR 5
-#define EJECTA_ABI_MINOR 0
+#define EJECTA_ABI_MINOR 1
 
 #define EJECTA_STR2_(x) #x
 #define EJECTA_STR_(x) EJECTA_STR2_(x)

@@ -38,7 +38,10 @@ class EJECTA_API Softening {
   // be found (no `softening`, no spacing) or a kernel softening would get eps = 0.
   void setup(const std::optional<KernelTable>& kernel, const ParticleStore& store,
              const SceneInfo& scene);
-  // Per-particle eps in particle order, for the current smoothing lengths.
+  // Per-particle eps in particle order, for the current smoothing lengths: `smoothing_length`
+  // is the store's field (read only when from_smoothing_length(); a solver keeps the span in a
+  // FieldCache, see GravityFields), or the store to look it up in.
+  void fill(std::span<const double> smoothing_length, std::span<double> eps);
   void fill(const ParticleStore& store, std::span<double> eps);
   // True when eps follows h (changes every step).
   bool from_smoothing_length() const { return from_h_; }
