@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "csv.hpp"
+#include "ejecta/core/io/snapshot.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -43,11 +44,9 @@ TEST(Scheduler, ABodyAtRestWithNoForcesTakesPositiveStepsToEachOutputTime) {
   }
   EXPECT_EQ(csv.rows[1][csv.column("limited_by")], "output");
   EXPECT_EQ(csv.rows[4][csv.column("limited_by")], "end_time");
-  for (int k = 0; k <= 4; ++k) {
-    char name[32];
-    std::snprintf(name, sizeof name, "snapshot_%04d.h5", k);
-    EXPECT_TRUE(fs::exists(dir / "out" / name)) << name;
-  }
+  for (int k = 0; k <= 4; ++k) EXPECT_TRUE(fs::exists(dir / "out" / ejecta::io::snapshot_file_name(k))) << k;
+  EXPECT_EQ(ejecta::io::snapshot_file_name(4), "snapshot_0004.h5");
+  EXPECT_EQ(ejecta::io::snapshot_file_name(12345), "snapshot_12345.h5") << "four digits at least";
 }
 
 TEST(Scheduler, DtMaxCapsTheStepAndIsNamedAsTheLimit) {

@@ -23,6 +23,7 @@
 
 #include "commands.hpp"
 #include "ejecta/core/io/analysis_output.hpp"
+#include "ejecta/core/io/snapshot.hpp"
 #include "ejecta/core/plugin_loader.hpp"
 #include "ejecta/core/problems.hpp"
 #include "ejecta/core/registry.hpp"
@@ -163,7 +164,7 @@ int run(const Args& a) {
   for (auto& p : passes) p.pass->setup(store, scene);
 
   // The run's start, for passes that measure change since t = 0.
-  const fs::path first = path.parent_path() / "snapshot_0000.h5";
+  const fs::path first = path.parent_path() / io::snapshot_file_name(0);
   std::error_code ec;
   const bool have_first = fs::is_regular_file(first, ec) && !fs::equivalent(first, path, ec);
   const sdk::StepInfo step{snap.step, snap.time, 0.0};

@@ -167,9 +167,8 @@ void Scheduler::report_bad_state(const sdk::StepInfo& now) const {
     if (snapshot_index_ == 0) {
       msg << "no snapshot was written before it";
     } else {
-      char file[40];
-      std::snprintf(file, sizeof file, "snapshot_%04lld.h5", static_cast<long long>(snapshot_index_ - 1));
-      msg << "the last good snapshot, " << file << " (step " << last_snapshot_step_;
+      msg << "the last good snapshot, " << io::snapshot_file_name(snapshot_index_ - 1) << " (step "
+          << last_snapshot_step_;
       if (last_snapshot_time_ >= 0) msg << ", t = " << num(last_snapshot_time_) << " s";
       msg << "), is kept";
     }

@@ -32,6 +32,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "ejecta/core/io/atomic_file.hpp"
@@ -394,6 +395,12 @@ std::string xdmf_header() {
          "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
          "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n"
          "  <Domain>\n";
+std::string snapshot_file_name(std::int64_t index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "snapshot_%04lld.h5", static_cast<long long>(index));
+  return name;
+}
+
 }
 constexpr const char* kXdmfFooter = "  </Domain>\n</Xdmf>\n";
 

@@ -1,5 +1,4 @@
 #include <algorithm>
-#include <cstdio>
 
 #include "ejecta/core/io/sinks.hpp"
 #include "ejecta/core/simulation.hpp"
@@ -41,10 +40,8 @@ SnapshotSink::SnapshotSink(core::Simulation& sim) : sim_(sim) {
     const auto& ints = e.state.integers;
     const auto n = ints.count("snapshot_index") ? ints.at("snapshot_index") : 0;
     for (std::int64_t k = 0; k < n; ++k) {
-      char name[64];
-      std::snprintf(name, sizeof name, "snapshot_%04lld.h5", static_cast<long long>(k));
       const auto key = "snapshot_time." + std::to_string(k);
-      if (e.state.reals.count(key)) written_.push_back({name, e.state.reals.at(key)});
+      if (e.state.reals.count(key)) written_.push_back({snapshot_file_name(k), e.state.reals.at(key)});
     }
   });
   sim_.bus().subscribe<core::CheckpointDue>([this](const core::CheckpointDue& e) {
@@ -52,8 +49,7 @@ SnapshotSink::SnapshotSink(core::Simulation& sim) : sim_(sim) {
       e.state.reals["snapshot_time." + std::to_string(k)] = written_[k].time;
   });
   sim_.bus().subscribe<core::SnapshotDue>([this](const core::SnapshotDue& e) {
-    char name[64];
-    std::snprintf(name, sizeof name, "snapshot_%04lld.h5", static_cast<long long>(e.index));
+    const std::string name = snapshot_file_name(e.index);
     SnapshotInfo info;
     info.time = e.step.time;
     info.step = e.step.step;
@@ -67,7 +63,7 @@ SnapshotSink::SnapshotSink(core::Simulation& sim) : sim_(sim) {
     if (static_cast<std::size_t>(e.index) < written_.size()) written_.resize(static_cast<std::size_t>(e.index));
     written_.push_back({name, e.step.time});
     write_time_series_xdmf(sim_.output_dir() / "snapshots.xmf", written_, sim_.store());
-    sdk::log::debug(std::string("wrote ") + name);
+    sdk::log::debug("wrote " + name);
   });
 }
 

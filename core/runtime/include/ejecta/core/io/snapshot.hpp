@@ -26,6 +26,11 @@ struct SnapshotInfo {
   sdk::SceneInfo scene;
 };
 
+// The file name of snapshot number `index` in a run folder: "snapshot_0007.h5" (four digits at
+// least). Whatever writes snapshots or names one (the sink, the guard's message, `ejecta
+// analyze`) spells it through this function.
+std::string snapshot_file_name(std::int64_t index);
+
 // The snapshot group that holds the store's particles, chosen by what they are, as SWIFT does:
 // "PartType0" (SPH gas) when the store has the field "smoothing_length", otherwise "PartType1"
 // (collisionless, N-body). Its trailing digit is the particle type, the slot of the Header's
