@@ -6,18 +6,13 @@
 #include <string>
 
 #include "ejecta/sdk/error.hpp"
+#include "ejecta/sdk/format.hpp"
 #include "ejecta/sdk/units.hpp"
 
 namespace ejecta::plugins::eos_ideal_gas {
 namespace {
 
 constexpr const char* kLabel = "eos.ideal-gas";
-
-std::string format_real(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 IdealGasOptions options_from(const sdk::Parameters& p) {
   IdealGasOptions o;
@@ -47,10 +42,10 @@ IdealGasEos::IdealGasEos(const IdealGasOptions& options) : options_(options) {
   // The scenario loader checks these ranges already; a component built directly gets the same.
   if (!(std::isfinite(options_.gamma) && options_.gamma > 1.0))
     throw sdk::InputError(std::string(kLabel) + ": gamma must be a finite number > 1, got " +
-                          format_real(options_.gamma));
+                          sdk::format_number(options_.gamma, 17));
   if (!(std::isfinite(options_.reference_density) && options_.reference_density > 0.0))
     throw sdk::InputError(std::string(kLabel) + ": reference_density must be a finite density > 0, got " +
-                          format_real(options_.reference_density) + " kg/m^3");
+                          sdk::format_number(options_.reference_density, 17) + " kg/m^3");
 }
 
 std::string IdealGasEos::approximations() const { return {}; }
@@ -80,8 +75,8 @@ void IdealGasEos::evaluate(std::span<const double> density, std::span<const doub
   for (std::size_t i = 0; i < n; ++i)
     if (!std::isfinite(rho[i]) || !std::isfinite(u[i]))
       throw sdk::RuntimeError(std::string(kLabel) + ": non-finite input at index " + std::to_string(i) +
-                              ": density = " + format_real(rho[i]) + " kg/m^3, internal energy = " +
-                              format_real(u[i]) + " J/kg");
+                              ": density = " + sdk::format_number(rho[i], 17) + " kg/m^3, internal energy = " +
+                              sdk::format_number(u[i], 17) + " J/kg");
 }
 
 }  // namespace ejecta::plugins::eos_ideal_gas

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "ejecta/sdk/error.hpp"
+#include "ejecta/sdk/format.hpp"
 #include "ejecta/sdk/units.hpp"
 
 namespace ejecta::plugins::eos_tillotson {
@@ -16,17 +17,6 @@ constexpr const char* kLabel = "eos.tillotson";
 // Densities below this fraction of rho0 are evaluated at it (see the header): it keeps 1/eta^2
 // <= 1e40 and z <= 1e20, so every term below stays finite for any finite parameter set.
 constexpr double kDensityGuardFraction = 1e-20;
-
-std::string format_real(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-std::string format_short(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 // Benz & Asphaug (1999) Table II in SI (../shared/reference/tillotson-benz-asphaug-1999.md,
 // cross-checked against miluphcuda, the Reinhardt & Stadel library, SWIFT and WoMa), and the
@@ -187,8 +177,8 @@ inline PointResult evaluate_point(const Coefficients& k, double rho_in, double u
 
 [[noreturn]] void throw_non_finite(std::size_t i, double rho, double u) {
   throw sdk::RuntimeError(std::string(kLabel) + ": non-finite input at index " + std::to_string(i) +
-                          ": density = " + format_real(rho) + " kg/m^3, internal energy = " +
-                          format_real(u) + " J/kg");
+                          ": density = " + sdk::format_number(rho, 17) + " kg/m^3, internal energy = " +
+                          sdk::format_number(u, 17) + " J/kg");
 }
 
 ColdExpanded parse_cold(const std::string& word) {
@@ -237,7 +227,7 @@ TillotsonOptions options_from(const sdk::Parameters& p) {
 
 void require(bool ok, const std::string& what, double value, const char* unit = "") {
   if (!ok)
-    throw sdk::InputError(std::string(kLabel) + ": " + what + ", got " + format_short(value) +
+    throw sdk::InputError(std::string(kLabel) + ": " + what + ", got " + sdk::format_number(value) +
                           (*unit ? std::string(" ") + unit : std::string()));
 }
 
@@ -369,7 +359,7 @@ TillotsonEos::TillotsonEos(const TillotsonOptions& options) : options_(options) 
   require(finite(m.u0) && m.u0 > 0.0, "u0 must be a finite specific energy > 0", m.u0, "J/kg");
   require(finite(m.u_iv) && m.u_iv >= 0.0, "u_iv must be a finite specific energy >= 0", m.u_iv, "J/kg");
   require(finite(m.u_cv) && m.u_cv > m.u_iv,
-          "u_cv must be finite and above u_iv = " + format_short(m.u_iv) + " J/kg", m.u_cv, "J/kg");
+          "u_cv must be finite and above u_iv = " + sdk::format_number(m.u_iv) + " J/kg", m.u_cv, "J/kg");
   require(finite(m.a) && m.a >= 0.0, "a must be finite and >= 0", m.a);
   require(finite(m.b) && m.b >= 0.0, "b must be finite and >= 0", m.b);
   require(finite(m.alpha) && m.alpha >= 0.0, "alpha must be finite and >= 0", m.alpha);
@@ -380,7 +370,7 @@ TillotsonEos::TillotsonEos(const TillotsonOptions& options) : options_(options) 
   require(finite(o.ramp_eta_high) && o.ramp_eta_high > 0.0 && o.ramp_eta_high <= 1.0,
           "ramp_eta_high must be in (0, 1]", o.ramp_eta_high);
   require(finite(o.ramp_eta_low) && o.ramp_eta_low >= 0.0 && o.ramp_eta_low < o.ramp_eta_high,
-          "ramp_eta_low must be >= 0 and below ramp_eta_high = " + format_short(o.ramp_eta_high),
+          "ramp_eta_low must be >= 0 and below ramp_eta_high = " + sdk::format_number(o.ramp_eta_high),
           o.ramp_eta_low);
   require(!std::isnan(o.pressure_floor) && o.pressure_floor <= 0.0,
           "pressure_floor must be <= 0 (0: no tension; -.inf: none)", o.pressure_floor, "Pa");
@@ -433,19 +423,19 @@ std::string TillotsonEos::regime(double density, double internal_energy) const {
 
 std::string TillotsonEos::approximations() const {
   const TillotsonOptions& o = options_;
-  std::string text = "preset " + o.preset + ", rho0 = " + format_short(o.material.rho0) + " kg/m^3; cold expanded: ";
+  std::string text = "preset " + o.preset + ", rho0 = " + sdk::format_number(o.material.rho0) + " kg/m^3; cold expanded: ";
   switch (o.cold_expanded) {
     case ColdExpanded::none: text += "plain Tillotson"; break;
-    case ColdExpanded::zero_below_eta: text += "P_c = 0 below eta = " + format_short(o.cold_eta_cut); break;
+    case ColdExpanded::zero_below_eta: text += "P_c = 0 below eta = " + sdk::format_number(o.cold_eta_cut); break;
     case ColdExpanded::ramp:
-      text += "P_c ramped to 0 from eta = " + format_short(o.ramp_eta_high) + " to " + format_short(o.ramp_eta_low);
+      text += "P_c ramped to 0 from eta = " + sdk::format_number(o.ramp_eta_high) + " to " + sdk::format_number(o.ramp_eta_low);
       break;
   }
-  text += "; pressure floor " + format_short(o.pressure_floor) + " Pa";
+  text += "; pressure floor " + sdk::format_number(o.pressure_floor) + " Pa";
   if (o.pressure_floor == 0.0) text += " (no tension)";
-  text += "; c_s >= " + format_short(o.sound_speed_floor) + " c0 = " +
-          format_short(o.sound_speed_floor * reference_sound_speed()) + " m/s";
-  if (o.min_density > 0.0) text += "; states below " + format_short(o.min_density) + " kg/m^3 evaluated there";
+  text += "; c_s >= " + sdk::format_number(o.sound_speed_floor) + " c0 = " +
+          sdk::format_number(o.sound_speed_floor * reference_sound_speed()) + " m/s";
+  if (o.min_density > 0.0) text += "; states below " + sdk::format_number(o.min_density) + " kg/m^3 evaluated there";
   return text;
 }
 

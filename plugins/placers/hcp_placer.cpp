@@ -3,7 +3,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <string>
@@ -12,6 +11,7 @@
 
 #include "ejecta/sdk/constants.hpp"
 #include "ejecta/sdk/error.hpp"
+#include "ejecta/sdk/format.hpp"
 #include "placer_common.hpp"
 
 namespace ejecta::plugins::placers {
@@ -248,14 +248,11 @@ sdk::Placement place_box(const sdk::PlacementRequest& request) {
   BoxLimits lim = box_limits(L, d);
   if (request.nodes_across > 0) lim.A = static_cast<double>(request.nodes_across);  // exactly
   const std::int64_t n = count_in_box(lim);
-  if (n == 0) {
-    char buf[256];
-    std::snprintf(buf, sizeof buf,
-                  ": the box (%.6g x %.6g x %.6g m) holds no node at spacing %.6g m (an edge of about one "
-                  "spacing or less)",
-                  L.x(), L.y(), L.z(), d);
-    throw sdk::InputError(std::string(kLabel) + buf);
-  }
+  if (n == 0)
+    throw sdk::InputError(std::string(kLabel) + ": the box (" + sdk::format_number(L.x()) + " x " +
+                          sdk::format_number(L.y()) + " x " + sdk::format_number(L.z()) +
+                          " m) holds no node at spacing " + sdk::format_number(d) +
+                          " m (an edge of about one spacing or less)");
   sdk::Placement out;
   out.spacing = d;
   out.positions.reserve(static_cast<std::size_t>(n));

@@ -1,10 +1,10 @@
 #include "placer_common.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "ejecta/sdk/error.hpp"
+#include "ejecta/sdk/format.hpp"
 
 namespace ejecta::plugins::placers {
 
@@ -12,17 +12,12 @@ void validate_request(const sdk::PlacementRequest& request, std::string_view pla
   const std::string who(placer);
   if (request.shape == sdk::BodyShape::box) {
     for (int k = 0; k < 3; ++k)
-      if (!(std::isfinite(request.size[k]) && request.size[k] > 0.0)) {
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "%.6g", request.size[k]);
+      if (!(std::isfinite(request.size[k]) && request.size[k] > 0.0))
         throw sdk::InputError(who + ": every edge of a box body must be a finite length > 0, got size[" +
-                              std::to_string(k) + "] = " + buf + " m");
-      }
+                              std::to_string(k) + "] = " + sdk::format_number(request.size[k]) + " m");
   } else if (!(std::isfinite(request.radius) && request.radius > 0.0)) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.6g", request.radius);
-    throw sdk::InputError(who + ": the body's radius must be a finite length > 0, got " + buf +
-                          " m");
+    throw sdk::InputError(who + ": the body's radius must be a finite length > 0, got " +
+                          sdk::format_number(request.radius) + " m");
   }
   if (request.count < 0 || request.nodes_across < 0 ||
       (request.count > 0) == (request.nodes_across > 0)) {

@@ -7,6 +7,7 @@
 
 #include "ejecta/sdk/constants.hpp"
 #include "ejecta/sdk/error.hpp"
+#include "ejecta/sdk/format.hpp"
 #include "ejecta/sdk/units.hpp"
 
 namespace ejecta::plugins::scaling {
@@ -15,12 +16,6 @@ namespace {
 constexpr const char* kLabel = "scaling.ls12";
 using sdk::constants::G;
 using sdk::constants::pi;
-
-std::string format_short(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 // The options folded into the constants the kernel needs, once per batch.
 struct Coefficients {
@@ -114,7 +109,7 @@ Ls12Options options_from(const sdk::Parameters& p) {
 }
 
 void require(bool ok, const std::string& what, double value) {
-  if (!ok) throw sdk::InputError(std::string(kLabel) + ": " + what + ", got " + format_short(value));
+  if (!ok) throw sdk::InputError(std::string(kLabel) + ": " + what + ", got " + sdk::format_number(value));
 }
 
 }  // namespace

@@ -7,18 +7,13 @@
 #include <string>
 
 #include "ejecta/sdk/error.hpp"
+#include "ejecta/sdk/format.hpp"
 #include "ejecta/sdk/units.hpp"
 
 namespace ejecta::plugins::scaling {
 namespace {
 
 constexpr const char* kLabel = "scaling.power-law";
-
-std::string format_short(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 // Benz & Asphaug (1999, Icarus 142, 5-20) Table III, gravity-regime term B rho R^b (cgs), with
 // the density of their Table II basalt (../shared/reference/tillotson-benz-asphaug-1999.md).
@@ -143,8 +138,8 @@ sdk::ParameterSchema PowerLawModel::schema() {
   std::string listed;
   for (const PowerLawPreset& p : presets()) {
     choices.emplace_back(p.name);
-    listed += (listed.empty() ? "" : "; ") + std::string(p.name) + " (B = " + format_short(p.B) +
-              " J/kg, b = " + format_short(p.b) + ": " + std::string(p.source) + ")";
+    listed += (listed.empty() ? "" : "; ") + std::string(p.name) + " (B = " + sdk::format_number(p.B) +
+              " J/kg, b = " + sdk::format_number(p.b) + ": " + std::string(p.source) + ")";
   }
   sdk::ParameterSchema s;
   s.choice("preset", choices,
@@ -175,9 +170,9 @@ PowerLawModel::PowerLawModel(const sdk::Parameters& parameters) : PowerLawModel(
 PowerLawModel::PowerLawModel(const PowerLawOptions& options) : options_(options) {
   if (!(std::isfinite(options_.B) && options_.B > 0.0))
     throw sdk::InputError(std::string(kLabel) + ": B must be a finite specific energy > 0 J/kg, got " +
-                          format_short(options_.B));
+                          sdk::format_number(options_.B));
   if (!std::isfinite(options_.b))
-    throw sdk::InputError(std::string(kLabel) + ": b must be finite, got " + format_short(options_.b));
+    throw sdk::InputError(std::string(kLabel) + ": b must be finite, got " + sdk::format_number(options_.b));
 }
 
 std::vector<std::string> PowerLawModel::regimes() const { return {"sub-catastrophic", "catastrophic", "dispersed"}; }

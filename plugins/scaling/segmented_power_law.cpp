@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "ejecta/sdk/error.hpp"
+#include "ejecta/sdk/format.hpp"
 #include "ejecta/sdk/units.hpp"
 
 namespace ejecta::plugins::scaling {
@@ -17,17 +18,11 @@ constexpr const char* kLabel = "size-distribution.segmented-power-law";
 // Arrays longer than this are split over OpenMP threads.
 constexpr std::ptrdiff_t kParallelFrom = 16384;
 
-std::string format_short(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
 [[noreturn]] void fail(const std::string& what) { throw sdk::InputError(std::string(kLabel) + ": " + what); }
 
 std::string list_text(const std::vector<double>& v, double scale = 1.0, const char* unit = "") {
   std::string s = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + format_short(v[i] * scale) + unit;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + sdk::format_number(v[i] * scale) + unit;
   return s + "]";
 }
 
@@ -111,23 +106,23 @@ SegmentedPowerLaw::SegmentedPowerLaw(SegmentedPowerLawOptions options) : options
          std::to_string(br.size()) + " breaks");
   for (std::size_t i = 0; i < q.size(); ++i)
     if (!(std::isfinite(q[i]) && q[i] > 1.0))
-      fail("indices: each index must be finite and > 1 (N(r) falls with r), got " + format_short(q[i]) +
+      fail("indices: each index must be finite and > 1 (N(r) falls with r), got " + sdk::format_number(q[i]) +
            " at position " + std::to_string(i + 1));
   for (std::size_t i = 0; i < br.size(); ++i) {
     if (!(std::isfinite(br[i]) && br[i] > 0.0))
-      fail("breaks: each break must be a finite radius > 0, got " + format_short(br[i]) + " m");
+      fail("breaks: each break must be a finite radius > 0, got " + sdk::format_number(br[i]) + " m");
     if (i > 0 && !(br[i] > br[i - 1]))
       fail("breaks must increase, got " + list_text(br, 1e-3, " km"));
   }
   if (!(std::isfinite(r_min) && r_min >= 0.0))
-    fail("r_min must be a finite radius >= 0, got " + format_short(r_min) + " m");
+    fail("r_min must be a finite radius >= 0, got " + sdk::format_number(r_min) + " m");
   if (!br.empty() && !(r_min < br.front()))
-    fail("r_min must be below the first break " + format_short(br.front()) + " m, got " + format_short(r_min) + " m");
+    fail("r_min must be below the first break " + sdk::format_number(br.front()) + " m, got " + sdk::format_number(r_min) + " m");
   if (!(q.back() > 4.0))
-    fail("indices: the last index must be > 4, got " + format_short(q.back()) +
+    fail("indices: the last index must be > 4, got " + sdk::format_number(q.back()) +
          ": with dN/dr ~ r^-q, q <= 4, the total mass diverges (the mass distribution is undefined)");
   if (r_min == 0.0 && !(q.front() < 4.0))
-    fail("r_min = 0 (the r_min -> 0 limit) needs a first index < 4, got " + format_short(q.front()) +
+    fail("r_min = 0 (the r_min -> 0 limit) needs a first index < 4, got " + sdk::format_number(q.front()) +
          ": the mass in small bodies diverges");
 
   // C2, C3: N = n_start (r / start)^-a on each segment, n_start = 1 at r_min, continuous at the
@@ -229,7 +224,7 @@ void SegmentedPowerLaw::sample(std::span<const double> uniform, std::span<double
   const auto n = static_cast<std::ptrdiff_t>(uniform.size());
   for (std::ptrdiff_t i = 0; i < n; ++i)
     if (!(uniform[i] >= 0.0 && uniform[i] < 1.0))
-      fail("sample: uniform deviate " + std::to_string(i) + " must be in [0, 1), got " + format_short(uniform[i]));
+      fail("sample: uniform deviate " + std::to_string(i) + " must be in [0, 1), got " + sdk::format_number(uniform[i]));
   const Segment* seg = segments_.data();
   const std::size_t count = segments_.size();
 #pragma omp parallel for schedule(static) if (n > kParallelFrom)

@@ -32,6 +32,7 @@
 #include "ejecta/tools/verification/run_output.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/fields.hpp"
+#include "ejecta/sdk/format.hpp"
 
 namespace ejecta::cli {
 
@@ -120,12 +121,6 @@ std::map<std::string, std::string> settings_by_pass(const Args& a) {
   return yaml;
 }
 
-std::string show(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
 int run(const Args& a) {
   if (a.threads > 0) omp_set_num_threads(a.threads);
   const fs::path path = a.snapshot;
@@ -188,12 +183,12 @@ int run(const Args& a) {
     }
     all[p.name] = json::parse(record);
     if (!a.json) {
-      std::cout << "analysis." << p.name << " of " << path.string() << " (t = " << show(snap.time) << " s, step "
-                << snap.step << ")\n";
+      std::cout << "analysis." << p.name << " of " << path.string() << " (t = " << sdk::format_number(snap.time)
+                << " s, step " << snap.step << ")\n";
       std::size_t width = 0;
       for (const auto& v : r.values) width = std::max(width, v.name.size());
       for (const auto& v : r.values) {
-        std::printf("  %-*s  %s", static_cast<int>(width), v.name.c_str(), show(v.value).c_str());
+        std::printf("  %-*s  %s", static_cast<int>(width), v.name.c_str(), sdk::format_number(v.value).c_str());
         if (!v.dimension.dimensionless()) std::printf(" %s", v.dimension.si_unit().c_str());
         std::printf("\n");
       }

@@ -28,6 +28,7 @@
 #include "ejecta/core/scenario.hpp"
 #include "ejecta/core/suggest.hpp"
 #include "ejecta/sdk/error.hpp"
+#include "ejecta/sdk/format.hpp"
 #include "ejecta/sdk/parameters.hpp"
 #include "ejecta/sdk/units.hpp"
 
@@ -134,12 +135,9 @@ inline nlohmann::json to_json(const sdk::ParamValue& v) {
 // For people: nine significant digits, trailing zeros dropped, exponent form outside
 // 1e-3 <= |v| < 1e5 ("9.5647e+07", "2.5", "1e+05").
 inline std::string number(double v) {
-  char buf[64];
   const double a = std::abs(v);
-  if (!std::isfinite(v) || a == 0.0 || (a >= 1e-3 && a < 1e5)) {
-    std::snprintf(buf, sizeof buf, "%.9g", v);
-    return buf;
-  }
+  if (!std::isfinite(v) || a == 0.0 || (a >= 1e-3 && a < 1e5)) return sdk::format_number(v, 9);
+  char buf[64];
   std::snprintf(buf, sizeof buf, "%.8e", v);
   std::string s = buf;
   const auto e = s.find('e');
@@ -147,13 +145,6 @@ inline std::string number(double v) {
   while (mantissa.back() == '0') mantissa.pop_back();
   if (mantissa.back() == '.') mantissa.pop_back();
   return mantissa + s.substr(e);
-}
-
-// Shortest text that reads back to the same double (for the CSV).
-inline std::string exact(double v) {
-  char buf[64];
-  auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return ec == std::errc() ? std::string(buf, ptr) : number(v);
 }
 
 // A parameter's value for people, with its SI unit when `spec` has a dimension.

@@ -51,6 +51,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "table_text.hpp"
 #include "ejecta/core/io/atomic_file.hpp"
 #include "ejecta/core/io/sinks.hpp"
 #include "ejecta/core/logging.hpp"
@@ -93,12 +94,6 @@ struct Args {
 };
 
 
-std::string fmt(const char* format, double v) {
-  if (std::isnan(v)) return "";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
 std::string fmt_int(std::int64_t v) { return std::to_string(v); }
 
 // The command line as typed, with the program named `ejecta` (no machine-specific path).

@@ -31,6 +31,7 @@
 #include "ejecta/core/suggest.hpp"
 #include "ejecta/sdk/eos.hpp"
 #include "ejecta/sdk/error.hpp"
+#include "ejecta/sdk/format.hpp"
 #include "ejecta/sdk/units.hpp"
 
 namespace ejecta::cli {
@@ -219,8 +220,10 @@ int grid(const EosArgs& a, const LoadedEos& l) {
   std::string table = "density,internal_energy,pressure,sound_speed,regime\n";
   for (std::size_t j = 0; j < us.size(); ++j)
     for (std::size_t i = 0; i < n; ++i)
-      table += exact(rhos[i]) + "," + exact(us[j]) + "," + exact(pressure[j][i]) + "," + exact(sound[j][i]) + "," +
-               csv_cell(l.component->regime(rhos[i], us[j])) + "\n";
+      table += sdk::format_number(rhos[i], sdk::round_trip) + "," + sdk::format_number(us[j], sdk::round_trip) + "," +
+               sdk::format_number(pressure[j][i], sdk::round_trip) + "," +
+               sdk::format_number(sound[j][i], sdk::round_trip) + "," + csv_cell(l.component->regime(rhos[i], us[j])) +
+               "\n";
   io::write_text_atomic(csv, table);
   const std::size_t rows = n * us.size();
   if (!a.json) std::cout << "wrote " << csv.string() << " (" << rows << " rows: " << n << " densities x " << us.size() << " energies)\n" << std::flush;

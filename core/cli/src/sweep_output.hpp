@@ -10,15 +10,9 @@
 
 #include "sweep_grid.hpp"
 #include "sweep_runs.hpp"
+#include "table_text.hpp"
 
 namespace ejecta::cli::sweep {
-
-inline std::string fmt(const char* format, double v) {
-  if (std::isnan(v)) return "";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
 
 // How a key's values are shown: in the unit the user wrote when every value has the same one
 // (with the same SI factor in every variant: "t_grav" changes with the target's density), else

@@ -21,6 +21,7 @@
 #include "ejecta/core/suggest.hpp"
 #include "ejecta/tools/verification/checks.hpp"
 #include "ejecta/sdk/error.hpp"
+#include "ejecta/sdk/format.hpp"
 
 
 namespace ejecta::cli::sweep {
@@ -121,9 +122,7 @@ fs::path self_exe() {
 }
 
 std::string value_text(double value, const std::string& unit) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.4g", value);
-  return buf + (unit.empty() || unit == "1" ? std::string() : " " + unit);
+  return sdk::format_number(value, 4) + (unit.empty() || unit == "1" ? std::string() : " " + unit);
 }
 
 std::string seconds_text(double s) {

@@ -17,6 +17,7 @@
 #include "ejecta/core/suggest.hpp"
 #include "ejecta/tools/verification/checks.hpp"
 #include "ejecta/sdk/error.hpp"
+#include "ejecta/sdk/format.hpp"
 
 namespace ejecta::cli {
 
@@ -39,16 +40,10 @@ verification::Tolerances parse_tolerances(const std::vector<std::string>& items)
   return t;
 }
 
-std::string number(double v) {
-  if (v == std::numeric_limits<double>::infinity()) return "inf";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
 void print_table(const verification::CheckResult& r) {
   std::cout << "verify " << r.name << ": " << r.run_dir.string();
-  if (!r.snapshot.empty()) std::cout << " (" << r.snapshot.filename().string() << ", t = " << number(r.time) << " s)";
+  if (!r.snapshot.empty())
+    std::cout << " (" << r.snapshot.filename().string() << ", t = " << sdk::format_number(r.time) << " s)";
   std::cout << "\n";
   std::size_t width = 6;
   for (const auto& m : r.metrics) width = std::max(width, m.name.size());
@@ -57,8 +52,8 @@ void print_table(const verification::CheckResult& r) {
   std::size_t checked = 0;
   for (const auto& m : r.metrics) {
     const char* result = m.informational() ? "info" : m.passed ? "pass" : "FAIL";
-    std::printf("  %-*s  %-13s  %-13s  %s\n", static_cast<int>(width), m.name.c_str(), number(m.value).c_str(),
-                number(m.threshold).c_str(), result);
+    std::printf("  %-*s  %-13s  %-13s  %s\n", static_cast<int>(width), m.name.c_str(), sdk::format_number(m.value).c_str(),
+                sdk::format_number(m.threshold).c_str(), result);
     if (!m.informational()) ++checked;
     if (!m.passed) failed.push_back(m.name);
   }
@@ -104,7 +99,7 @@ Subcommand add_verify_command(CLI::App& app) {
   for (const auto& p : verification::verification_problems()) {
     footer += "\n  " + p.name + ": " + p.doc;
     for (const auto& s : p.settings)
-      footer += "\n    " + s.name + " = " + number(s.default_value) + "  " + s.doc;
+      footer += "\n    " + s.name + " = " + sdk::format_number(s.default_value) + "  " + s.doc;
   }
   cmd->footer(footer);
   return {cmd, [args]() -> int {

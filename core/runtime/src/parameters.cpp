@@ -12,19 +12,13 @@
 #include <utility>
 
 #include "ejecta/core/suggest.hpp"
+#include "ejecta/sdk/constants.hpp"
 #include "ejecta/sdk/error.hpp"
+#include "ejecta/sdk/format.hpp"
 
 namespace ejecta::sdk {
 
 namespace {
-
-// Shortest text that reads back as the same double ("1.5", "0", "1e+30").
-std::string format_number(double v) {
-  char buf[64];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  if (ec != std::errc()) return std::to_string(v);
-  return std::string(buf, end);
-}
 
 // What a ParamValue holds, with its article, for messages, in the order of its alternatives.
 const char* held_type(const ParamValue& v) {
@@ -65,11 +59,9 @@ const char* to_string(ParamType t) {
 std::string ParamSpec::range_text() const {
   // Angles are declared in radians (SI) but read in degrees: "0 <= angle < 90 deg".
   const bool angle = dimension == dim::angle;
+  // Bounds as declared: the shortest text that reads back as the same double ("1.5", "1e+30").
   auto number = [angle](double v) {
-    if (!angle) return format_number(v);
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.10g", v * 180.0 / 3.14159265358979323846);
-    return std::string(buf);
+    return angle ? format_number(v * 180.0 / constants::pi, 10) : format_number(v, round_trip);
   };
   auto bound = [&](double v) { return number(v) + (angle ? " deg" : ""); };
   // A lower bound alone reads better with the name first: "softening > 0", not "0 < softening".

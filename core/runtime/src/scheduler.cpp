@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <sstream>
 
 #include "ejecta/core/io/checkpoint.hpp"
 #include "ejecta/core/io/snapshot.hpp"
 #include "ejecta/sdk/error.hpp"
+#include "ejecta/sdk/format.hpp"
 #include "ejecta/sdk/log.hpp"
 
 namespace ejecta::core {
@@ -18,13 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 constexpr double inf = std::numeric_limits<double>::infinity();
-
-std::string num(double v) {
-  if (std::isnan(v)) return "nan";  // not "-nan": the sign of a NaN means nothing
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 }  // namespace
 
 Scheduler::Scheduler(Simulation& sim) : sim_(sim) {
@@ -46,8 +39,8 @@ Scheduler::Vote Scheduler::choose_dt(const sdk::StepInfo& now) const {
   for (const auto& c : sim_.criteria()) {
     const double dt = c.criterion->vote(sim_.store(), ctx);
     if (std::isnan(dt) || dt <= 0.0)
-      throw sdk::RuntimeError("timestep criterion '" + c.name + "' voted dt = " + num(dt) + " at step " +
-                              std::to_string(now.step) + " (t = " + num(now.time) +
+      throw sdk::RuntimeError("timestep criterion '" + c.name + "' voted dt = " + sdk::format_number(dt) + " at step " +
+                              std::to_string(now.step) + " (t = " + sdk::format_number(now.time) +
                               " s): a step must be positive; the run stops here");
     if (dt < best.dt) best = {dt, c.name};
   }
@@ -63,9 +56,9 @@ Scheduler::Vote Scheduler::choose_dt(const sdk::StepInfo& now) const {
                             ": add one under `timestep:` or set timestep.dt_max");
   // Clipping to an output time may leave a sliver; anything else this small is a failure.
   if (best.dt < dt_min_ && best.by != "output" && best.by != "end_time")
-    throw sdk::RuntimeError("timestep " + num(best.dt) + " s from '" + best.by + "' at step " +
-                            std::to_string(now.step) + " (t = " + num(now.time) +
-                            " s) is below timestep.dt_min_fraction x run.end_time = " + num(dt_min_) +
+    throw sdk::RuntimeError("timestep " + sdk::format_number(best.dt) + " s from '" + best.by + "' at step " +
+                            std::to_string(now.step) + " (t = " + sdk::format_number(now.time) +
+                            " s) is below timestep.dt_min_fraction x run.end_time = " + sdk::format_number(dt_min_) +
                             " s: the run would not finish; the run stops here");
   return best;
 }
@@ -144,7 +137,7 @@ void Scheduler::report_bad_state(const sdk::StepInfo& now) const {
       if (!name.empty() || (ok && finite(v))) return;
       name = field_name;
       kind = finite(v) ? "non-physical" : "non-finite";
-      value = num(v) + " " + store.spec(field_name).dimension.si_unit();
+      value = sdk::format_number(v) + " " + store.spec(field_name).dimension.si_unit();
       if (finite(v)) rule = must;
     };
     scalar(field::mass.name, g.mass[i], g.mass[i] >= 0.0, " (a mass must be >= 0)");
@@ -153,7 +146,8 @@ void Scheduler::report_bad_state(const sdk::StepInfo& now) const {
       if (finite(a) && finite(b) && finite(c)) continue;
       name = k == 0 ? field::position.name : k == 1 ? field::velocity.name : field::acceleration.name;
       kind = "non-finite";
-      value = "(" + num(a) + ", " + num(b) + ", " + num(c) + ") " + store.spec(name).dimension.si_unit();
+      value = "(" + sdk::format_number(a) + ", " + sdk::format_number(b) + ", " + sdk::format_number(c) + ") " +
+              store.spec(name).dimension.si_unit();
     }
     if (g.density) scalar(field::density.name, g.density[i], g.density[i] > 0.0, " (a density must be > 0)");
     for (std::size_t e = 0; e < g.evolved.size(); ++e) scalar(g.evolved_names[e], g.evolved[e][i], true, "");
@@ -163,13 +157,13 @@ void Scheduler::report_bad_state(const sdk::StepInfo& now) const {
     if (name.empty()) continue;
     std::ostringstream msg;
     msg << kind << " " << name << " of particle " << g.id[i] << " (index " << i << ") at step " << now.step
-        << ", t = " << num(now.time) << " s: " << value << rule << "; the run stops here; ";
+        << ", t = " << sdk::format_number(now.time) << " s: " << value << rule << "; the run stops here; ";
     if (snapshot_index_ == 0) {
       msg << "no snapshot was written before it";
     } else {
       msg << "the last good snapshot, " << io::snapshot_file_name(snapshot_index_ - 1) << " (step "
           << last_snapshot_step_;
-      if (last_snapshot_time_ >= 0) msg << ", t = " << num(last_snapshot_time_) << " s";
+      if (last_snapshot_time_ >= 0) msg << ", t = " << sdk::format_number(last_snapshot_time_) << " s";
       msg << "), is kept";
     }
     throw sdk::RuntimeError(msg.str());
@@ -262,9 +256,9 @@ std::string Scheduler::run_analyses(const sdk::StepInfo& now, bool at_start, boo
         double change = 0;
         for (const auto& [t, v] : h) change = std::max(change, std::abs(v - it->value));
         if (change < spec.steady_tolerance && stop.empty())
-          stop = "steady: " + spec.pass.name + "." + spec.stop_when_steady + " = " + num(it->value) +
-                 " changed by " + num(change) + " < " + num(spec.steady_tolerance) + " over the last " +
-                 num(now.time - h.front().first) + " s";
+          stop = "steady: " + spec.pass.name + "." + spec.stop_when_steady + " = " + sdk::format_number(it->value) +
+                 " changed by " + sdk::format_number(change) + " < " + sdk::format_number(spec.steady_tolerance) +
+                 " over the last " + sdk::format_number(now.time - h.front().first) + " s";
       }
     }
     sim_.bus().publish(AnalysisDone{sim_, spec.pass.name, now, std::move(result)});
@@ -335,7 +329,7 @@ RunResult Scheduler::run_steps(const std::optional<fs::path>& restart, sdk::Step
     check_state(now);  // a checkpoint is written after the guard; this catches a damaged one
     sim_.bus().publish(RunStarted{sim_, true});
     sdk::log::info("restarted from " + restart->string() + " at step " + std::to_string(now.step) +
-                   ", t = " + num(now.time) + " s");
+                   ", t = " + sdk::format_number(now.time) + " s");
   } else {
     sim_.build_initial_conditions();
     sim_.setup_components();

@@ -15,6 +15,7 @@
 #include "ejecta/tools/plot.hpp"
 #include "ejecta/tools/size_sample.hpp"
 #include "ejecta/sdk/error.hpp"
+#include "ejecta/sdk/format.hpp"
 #include "ejecta/sdk/log.hpp"
 #include "ejecta/sdk/sdk_build.hpp"
 
@@ -25,25 +26,13 @@ using json = nlohmann::json;
 
 namespace {
 
-std::string exact(double v) {
-  char buf[64];
-  auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return ec == std::errc() ? std::string(buf, ptr) : std::to_string(v);
-}
-
 std::string fixed(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
   return buf;
 }
 
-std::string general(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
-
-std::string threshold_label(double k) { return general(k) + "x"; }
+std::string threshold_label(double k) { return sdk::format_number(k, 4) + "x"; }
 
 json params_json(const sdk::Parameters& p) {
   json o = json::object();
@@ -117,17 +106,23 @@ std::string summary_csv(const BombardmentScenario& s, const BombardmentResult& r
   std::ostringstream out;
   out << "target,radius_m,density_kg_m3,mass_kg,mean_impactors";
   for (double k : s.thresholds) {
-    const std::string g = general(k);
+    const std::string g = sdk::format_number(k, 4);
     out << ",p_" << g << ",se_" << g << ",mean_count_" << g;
   }
   out << ",median_max_ratio,max_ratio,min_remnant_fraction\n";
   for (std::size_t t = 0; t < r.targets.size(); ++t) {
     const TargetOutcome& o = r.targets[t];
-    out << o.name << "," << exact(s.targets[t].radius) << "," << exact(s.targets[t].density) << ","
-        << exact(s.targets[t].mass) << "," << exact(o.mean_impactors);
+    out << o.name << "," << sdk::format_number(s.targets[t].radius, sdk::round_trip) << ","
+        << sdk::format_number(s.targets[t].density, sdk::round_trip) << ","
+        << sdk::format_number(s.targets[t].mass, sdk::round_trip) << ","
+        << sdk::format_number(o.mean_impactors, sdk::round_trip);
     for (std::size_t k = 0; k < s.thresholds.size(); ++k)
-      out << "," << exact(o.probability(k)) << "," << exact(o.standard_error(k)) << "," << exact(o.mean_count[k]);
-    out << "," << exact(o.median_max_ratio) << "," << exact(o.max_ratio) << "," << exact(o.min_remnant_fraction) << "\n";
+      out << "," << sdk::format_number(o.probability(k), sdk::round_trip) << ","
+          << sdk::format_number(o.standard_error(k), sdk::round_trip) << ","
+          << sdk::format_number(o.mean_count[k], sdk::round_trip);
+    out << "," << sdk::format_number(o.median_max_ratio, sdk::round_trip) << ","
+        << sdk::format_number(o.max_ratio, sdk::round_trip) << ","
+        << sdk::format_number(o.min_remnant_fraction, sdk::round_trip) << "\n";
   }
   return out.str();
 }
@@ -144,12 +139,12 @@ std::string bombardment_markdown(const BombardmentScenario& s, const Bombardment
   out << "---:|\n";
   for (std::size_t t = 0; t < r.targets.size(); ++t) {
     const TargetOutcome& o = r.targets[t];
-    out << "| " << o.name << " | " << general(s.targets[t].radius / 1e3) << " | " << general(s.targets[t].density) << " | "
-        << general(o.mean_impactors) << " |";
+    out << "| " << o.name << " | " << sdk::format_number(s.targets[t].radius / 1e3, 4) << " | "
+        << sdk::format_number(s.targets[t].density, 4) << " | " << sdk::format_number(o.mean_impactors, 4) << " |";
     for (std::size_t k = 0; k < s.thresholds.size(); ++k)
       out << " " << fixed(o.probability(k), 3) << " ± " << fixed(o.standard_error(k), 3) << " |";
-    for (std::size_t k = 0; k < s.thresholds.size(); ++k) out << " " << general(o.mean_count[k]) << " |";
-    out << " " << general(o.median_max_ratio) << " |\n";
+    for (std::size_t k = 0; k < s.thresholds.size(); ++k) out << " " << sdk::format_number(o.mean_count[k], 4) << " |";
+    out << " " << sdk::format_number(o.median_max_ratio, 4) << " |\n";
   }
   return out.str();
 }
@@ -164,8 +159,9 @@ std::string counts_csv(const BombardmentScenario& s, const BombardmentResult& r)
       for (std::size_t n = 0; n < o.histogram[k].size(); ++n) {
         if (o.histogram[k][n] == 0) continue;
         const bool last = o.histogram_overflow > 0 && n + 1 == o.histogram[k].size();
-        out << o.name << "," << exact(s.thresholds[k]) << "," << (last ? ">=" : "") << n << "," << o.histogram[k][n]
-            << "," << exact(double(o.histogram[k][n]) / double(o.runs)) << "\n";
+        out << o.name << "," << sdk::format_number(s.thresholds[k], sdk::round_trip) << "," << (last ? ">=" : "") << n
+            << "," << o.histogram[k][n] << ","
+            << sdk::format_number(double(o.histogram[k][n]) / double(o.runs), sdk::round_trip) << "\n";
       }
   return out.str();
 }
@@ -183,7 +179,7 @@ void figure_s1(const fs::path& png, const BombardmentScenario& s, const Bombardm
   std::sort(order.begin(), order.end(), [&](auto a, auto b) { return s.targets[a].radius < s.targets[b].radius; });
   for (std::size_t k = 0; k < s.thresholds.size(); ++k) {
     LineSeries line;
-    line.label = "k = " + general(s.thresholds[k]);
+    line.label = "k = " + sdk::format_number(s.thresholds[k], 4);
     line.markers = true;
     for (std::size_t i : order) {
       line.x.push_back(s.targets[i].radius / 1e3);

@@ -17,6 +17,7 @@
 #include "ejecta/core/suggest.hpp"
 #include "ejecta/sdk/eos.hpp"
 #include "ejecta/sdk/error.hpp"
+#include "ejecta/sdk/format.hpp"
 #include "ejecta/sdk/units.hpp"
 
 namespace ejecta::core {
@@ -24,12 +25,6 @@ namespace ejecta::core {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
 
 struct Ctx {
   std::string file;
@@ -116,11 +111,12 @@ std::optional<std::vector<double>> axis(Ctx& c, const YAML::Node& n, const std::
   }
   if (!lo || !hi) return std::nullopt;
   if (!(std::isfinite(*lo) && std::isfinite(*hi) && *lo < *hi)) {
-    c.error(n, path + ": expected finite lo < hi, got " + num(*lo) + " and " + num(*hi));
+    c.error(n, path + ": expected finite lo < hi, got " + sdk::format_number(*lo, 10) + " and " +
+                   sdk::format_number(*hi, 10));
     return std::nullopt;
   }
   if (log && !(*lo > 0)) {
-    c.error(n, path + ": a log axis needs lo > 0, got " + num(*lo));
+    c.error(n, path + ": a log axis needs lo > 0, got " + sdk::format_number(*lo, 10));
     return std::nullopt;
   }
   const auto m = static_cast<std::size_t>(count);
@@ -174,7 +170,9 @@ Evaluated at(const sdk::Eos& eos, double rho, double u) {
   return e;
 }
 
-std::string state_text(double rho, double u) { return "rho = " + num(rho) + " kg/m^3, u = " + num(u) + " J/kg"; }
+std::string state_text(double rho, double u) {
+  return "rho = " + sdk::format_number(rho, 10) + " kg/m^3, u = " + sdk::format_number(u, 10) + " J/kg";
+}
 
 ConformanceCheck check_reference_state(const sdk::Eos& eos, const ReferenceState& s, std::size_t i) {
   ConformanceCheck r{"reference_states[" + std::to_string(i) + "]", true, 0.0, state_text(s.rho, s.u)};
@@ -201,7 +199,8 @@ ConformanceCheck check_reference_state(const sdk::Eos& eos, const ReferenceState
   };
   if (s.pressure) compare("P", "Pa", e.p, *s.pressure, s.abs_tol);
   if (s.sound_speed) compare("c_s", "m/s", e.c, *s.sound_speed, 0.0);
-  if (!s.pressure && !s.sound_speed) r.detail += "; P = " + num(e.p) + " Pa, c_s = " + num(e.c) + " m/s";
+  if (!s.pressure && !s.sound_speed)
+    r.detail += "; P = " + sdk::format_number(e.p, 10) + " Pa, c_s = " + sdk::format_number(e.c, 10) + " m/s";
   if (s.regime) {
     const std::string got = eos.regime(s.rho, s.u);
     const bool ok = got == *s.regime;
@@ -219,7 +218,8 @@ ConformanceCheck check_zero_pressure(const sdk::Eos& eos, std::optional<double> 
     const double tol = abs_tol ? *abs_tol : 1e-12 * rho0 * e.c * e.c;
     r.worst = std::abs(e.p);
     r.passed = std::isfinite(e.p) && std::abs(e.p) <= tol;
-    r.detail = "P(rho0 = " + num(rho0) + " kg/m^3, u = 0) = " + num(e.p) + " Pa (tolerance " + num(tol) + " Pa)";
+    r.detail = "P(rho0 = " + sdk::format_number(rho0, 10) + " kg/m^3, u = 0) = " + sdk::format_number(e.p, 10) +
+               " Pa (tolerance " + sdk::format_number(tol, 10) + " Pa)";
   } catch (const std::exception& ex) {
     r.detail = std::string("evaluation failed: ") + ex.what();
   }
@@ -260,8 +260,8 @@ ConformanceCheck check_sound_speed(const sdk::Eos& eos, const std::vector<Grid>&
         const double c2 = v.c[k] * v.c[k];
         const bool ok = std::isfinite(v.p[k]) && std::isfinite(v.c[k]) && c2 > 0.0;
         if (!ok && bad++ == 0)
-          first_bad = "; first failure at " + state_text(v.rho[k], v.u[k]) + ": P = " + num(v.p[k]) +
-                      " Pa, c_s = " + num(v.c[k]) + " m/s";
+          first_bad = "; first failure at " + state_text(v.rho[k], v.u[k]) + ": P = " + sdk::format_number(v.p[k], 10) +
+                      " Pa, c_s = " + sdk::format_number(v.c[k], 10) + " m/s";
         if (!(c2 >= r.worst)) {
           r.worst = c2;
           worst_rho = v.rho[k];
@@ -275,8 +275,9 @@ ConformanceCheck check_sound_speed(const sdk::Eos& eos, const std::vector<Grid>&
     return r;
   }
   r.passed = bad == 0 && count > 0;
-  r.detail = std::to_string(count) + " states, " + std::to_string(bad) + " with c_s^2 <= 0 or non-finite output; "
-             "smallest c_s^2 = " + num(r.worst) + " m^2/s^2 at " + state_text(worst_rho, worst_u) + first_bad;
+  r.detail = std::to_string(count) + " states, " + std::to_string(bad) +
+             " with c_s^2 <= 0 or non-finite output; smallest c_s^2 = " + sdk::format_number(r.worst, 10) +
+             " m^2/s^2 at " + state_text(worst_rho, worst_u) + first_bad;
   return r;
 }
 
@@ -313,8 +314,9 @@ ConformanceCheck check_continuity(const sdk::Eos& eos, const std::vector<Grid>& 
     if (std::find(kinds.begin(), kinds.end(), kind) == kinds.end()) kinds.push_back(kind);
     ++switches;
     const std::string where = (vary_rho ? state_text(x, fixed) : state_text(fixed, x)) + " (" + a + " | " + b +
-                              "): P " + num(m1.p) + " | " + num(p1.p) + " Pa, c_s " + num(m1.c) + " | " +
-                              num(p1.c) + " m/s";
+                              "): P " + sdk::format_number(m1.p, 10) + " | " + sdk::format_number(p1.p, 10) +
+                              " Pa, c_s " + sdk::format_number(m1.c, 10) + " | " + sdk::format_number(p1.c, 10) +
+                              " m/s";
     const double worst = std::max(rp, rc);
     if (worst > 1.0 && first_bad.empty()) first_bad = "; first jump at " + where;
     if (worst > r.worst || worst_where.empty()) {
@@ -351,8 +353,9 @@ ConformanceCheck check_continuity(const sdk::Eos& eos, const std::vector<Grid>& 
     r.detail = "no regime switches on the grid (the EOS reports a single regime there)";
     return r;
   }
-  r.detail = std::to_string(switches) + " switches (" + join(kinds, "; ") + "); worst jump " + num(r.worst) +
-             " of the allowed (rel_tol " + num(rel_tol) + " + 4x the local change) at " + worst_where + first_bad;
+  r.detail = std::to_string(switches) + " switches (" + join(kinds, "; ") + "); worst jump " +
+             sdk::format_number(r.worst, 10) + " of the allowed (rel_tol " + sdk::format_number(rel_tol, 10) +
+             " + 4x the local change) at " + worst_where + first_bad;
   return r;
 }
 
@@ -375,8 +378,10 @@ ConformanceCheck check_monotone(const sdk::Eos& eos, const std::vector<Grid>& gs
           const double tol = 1e-12 * std::max(std::abs(v.p[k]), std::abs(v.p[k + 1]));
           const bool ok = std::isfinite(dp) && dp >= -tol;
           if (!ok && bad++ == 0)
-            first_bad = "; first decrease at u = " + num(v.u[k]) + " J/kg, rho " + num(v.rho[k]) + " -> " +
-                        num(v.rho[k + 1]) + " kg/m^3: P " + num(v.p[k]) + " -> " + num(v.p[k + 1]) + " Pa";
+            first_bad = "; first decrease at u = " + sdk::format_number(v.u[k], 10) + " J/kg, rho " +
+                        sdk::format_number(v.rho[k], 10) + " -> " + sdk::format_number(v.rho[k + 1], 10) +
+                        " kg/m^3: P " + sdk::format_number(v.p[k], 10) + " -> " + sdk::format_number(v.p[k + 1], 10) +
+                        " Pa";
           if (!(slope >= r.worst)) {
             r.worst = slope;
             worst_where = state_text(v.rho[k], v.u[k]);
@@ -391,12 +396,12 @@ ConformanceCheck check_monotone(const sdk::Eos& eos, const std::vector<Grid>& gs
   r.passed = bad == 0;
   if (pairs == 0) {
     r.passed = false;
-    r.detail = "no grid states with rho >= rho0 = " + num(rho0) + " kg/m^3: extend the grid";
+    r.detail = "no grid states with rho >= rho0 = " + sdk::format_number(rho0, 10) + " kg/m^3: extend the grid";
     return r;
   }
-  r.detail = std::to_string(pairs) + " neighbouring pairs with rho >= rho0 = " + num(rho0) + " kg/m^3, " +
-             std::to_string(bad) + " decreasing; smallest dP/drho = " + num(r.worst) + " m^2/s^2 at " + worst_where +
-             first_bad;
+  r.detail = std::to_string(pairs) + " neighbouring pairs with rho >= rho0 = " + sdk::format_number(rho0, 10) +
+             " kg/m^3, " + std::to_string(bad) + " decreasing; smallest dP/drho = " + sdk::format_number(r.worst, 10) +
+             " m^2/s^2 at " + worst_where + first_bad;
   return r;
 }
 

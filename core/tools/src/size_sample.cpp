@@ -15,22 +15,11 @@
 #include "ejecta/tools/plot.hpp"
 #include "ejecta/tools/random_streams.hpp"
 #include "ejecta/sdk/error.hpp"
+#include "ejecta/sdk/format.hpp"
 
 namespace ejecta::core {
 
 namespace {
-
-std::string shortest(double v) {
-  char buf[64];
-  auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return ec == std::errc() ? std::string(buf, ptr) : std::to_string(v);
-}
-
-std::string short_number(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 }  // namespace
 
@@ -96,9 +85,10 @@ CumulativeCurve cumulative_curve(std::span<const double> radii, const sdk::SizeD
   if (scale_to) {
     const auto [count, above] = *scale_to;
     if (!(count > 0.0) || !std::isfinite(count))
-      throw sdk::InputError("cumulative curve: the count to scale to must be > 0, got " + short_number(count));
+      throw sdk::InputError("cumulative curve: the count to scale to must be > 0, got " + sdk::format_number(count));
     if (!(above > 0.0) || !std::isfinite(above))
-      throw sdk::InputError("cumulative curve: the radius to scale above must be > 0, got " + short_number(above));
+      throw sdk::InputError("cumulative curve: the radius to scale above must be > 0, got " +
+                            sdk::format_number(above));
     lo = std::min(lo, above);
     hi = std::max(hi, above);
   }
@@ -147,8 +137,9 @@ CumulativeCurve cumulative_curve(std::span<const double> radii, const sdk::SizeD
     const double above = scale_to->second;
     dist.fraction_larger(std::span<const double>(&above, 1), std::span<double>(&f_above, 1));
     if (!(f_above > 0.0) || !std::isfinite(f_above))
-      throw sdk::InputError("cumulative curve: the distribution has no bodies larger than " + short_number(above / 1e3) +
-                            " km (N = " + short_number(f_above) + "), so it cannot be scaled to a count above it");
+      throw sdk::InputError("cumulative curve: the distribution has no bodies larger than " +
+                            sdk::format_number(above / 1e3) + " km (N = " + sdk::format_number(f_above) +
+                            "), so it cannot be scaled to a count above it");
     c.scale = scale_to->first / (total * f_above);
     c.scaled_to = scale_to;
   }
@@ -225,7 +216,9 @@ std::vector<PowerLawSegment> power_law_segments(const sdk::SizeDistribution& dis
 void write_cumulative_csv(const std::filesystem::path& path, const CumulativeCurve& curve) {
   std::string text = "radius,count,analytic\n";
   for (std::size_t i = 0; i < curve.radius.size(); ++i)
-    text += shortest(curve.radius[i]) + "," + shortest(curve.count[i]) + "," + shortest(curve.analytic[i]) + "\n";
+    text += sdk::format_number(curve.radius[i], sdk::round_trip) + "," +
+            sdk::format_number(curve.count[i], sdk::round_trip) + "," +
+            sdk::format_number(curve.analytic[i], sdk::round_trip) + "\n";
   io::write_text_atomic(path, text);
 }
 
@@ -242,9 +235,9 @@ void write_cumulative_plot(const std::filesystem::path& png, const CumulativeCur
 
   // Each series made whole (aggregate initialisation): assigning short literals to the
   // strings of a default-made LineSeries trips a false -Wrestrict in GCC 12 at -O3.
-  const std::string sample_label = labels.sample_label.empty()
-                                       ? "sample of " + short_number(static_cast<double>(curve.samples)) + " radii"
-                                       : labels.sample_label;
+  const std::string sample_label =
+      labels.sample_label.empty() ? "sample of " + sdk::format_number(static_cast<double>(curve.samples)) + " radii"
+                                  : labels.sample_label;
   const std::string analytic_label = labels.analytic_label.empty() ? "analytic N(r)" : labels.analytic_label;
   double ymin = HUGE_VAL, ymax = 0.0;
   for (const auto* ys : {&curve.count, &curve.analytic})
@@ -263,12 +256,13 @@ void write_cumulative_plot(const std::filesystem::path& png, const CumulativeCur
     }
   if (curve.scaled_to) {
     const auto [count, above] = *curve.scaled_to;
-    spec.series.push_back(LineSeries{short_number(count) + " bodies with r > " + short_number(above / 1e3) + " km",
-                                     {above / 1e3},
-                                     {count},
-                                     true,
-                                     "none",
-                                     "black"});
+    spec.series.push_back(
+        LineSeries{sdk::format_number(count) + " bodies with r > " + sdk::format_number(above / 1e3) + " km",
+                   {above / 1e3},
+                   {count},
+                   true,
+                   "none",
+                   "black"});
   }
   write_line_plot(png, spec);
 }
@@ -281,16 +275,11 @@ std::vector<double> segment_breaks(const std::vector<PowerLawSegment>& s) {
 
 std::string power_law_label(const std::vector<PowerLawSegment>& s) {
   if (s.empty()) return "";
-  auto num = [](double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.9g", v);
-    return std::string(buf);
-  };
   std::string out = "dN/dr \u221d ";
   for (std::size_t i = 0; i < s.size(); ++i) {
-    out += (i ? ", r^-" : "r^-") + num(std::round((s[i].index + 1.0) * 1e6) / 1e6);
+    out += (i ? ", r^-" : "r^-") + sdk::format_number(std::round((s[i].index + 1.0) * 1e6) / 1e6, 9);
     if (s.size() == 1) break;
-    const std::string a = num(s[i].start / 1e3), b = num(s[i].end / 1e3);
+    const std::string a = sdk::format_number(s[i].start / 1e3, 9), b = sdk::format_number(s[i].end / 1e3, 9);
     if (i == 0) out += " (r < " + b + " km)";
     else if (i + 1 == s.size()) out += " (r > " + a + " km)";
     else out += " (" + a + "-" + b + " km)";

@@ -38,6 +38,7 @@
 #include "ejecta/core/io/atomic_file.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/fields.hpp"
+#include "ejecta/sdk/format.hpp"
 #include "ejecta/core/io/hdf5_util.hpp"
 
 namespace ejecta::io {
@@ -339,12 +340,6 @@ std::string xml_escape(std::string_view s) {
   return out;
 }
 
-std::string number(double v) {
-  std::array<char, 64> buf{};
-  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  return std::string(buf.data(), r.ptr);
-}
-
 std::string data_item(const std::string& h5_name, const std::string& group,
                       const sdk::FieldSpec& spec, std::size_t n) {
   const int c = sdk::components(spec.type);
@@ -371,7 +366,7 @@ void append_grid(std::string& out, const std::string& indent, const std::string&
                  const std::vector<sdk::FieldSpec>& fields) {
   const std::string in1 = indent + "  ", in2 = indent + "    ";
   out += indent + "<Grid Name=\"" + xml_escape(grid_name) + "\" GridType=\"Uniform\">\n";
-  out += in1 + "<Time Value=\"" + number(time) + "\"/>\n";
+  out += in1 + "<Time Value=\"" + sdk::format_number(time, sdk::round_trip) + "\"/>\n";
   out += in1 + "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + std::to_string(n) +
          "\" NodesPerElement=\"1\"/>\n";
   for (const auto& f : fields) {
@@ -395,16 +390,16 @@ std::string xdmf_header() {
          "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
          "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n"
          "  <Domain>\n";
+}
+constexpr const char* kXdmfFooter = "  </Domain>\n</Xdmf>\n";
+
+}  // namespace
+
 std::string snapshot_file_name(std::int64_t index) {
   char name[32];
   std::snprintf(name, sizeof name, "snapshot_%04lld.h5", static_cast<long long>(index));
   return name;
 }
-
-}
-constexpr const char* kXdmfFooter = "  </Domain>\n</Xdmf>\n";
-
-}  // namespace
 
 std::string particle_group(const sdk::ParticleStore& store) {
   return "PartType" + std::to_string(particle_type(store));
