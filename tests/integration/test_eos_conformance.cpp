@@ -1,5 +1,6 @@
 // The EOS conformance tester (core::run_eos_conformance and `ejecta eos-conformance`): every data
-// file in tests/conformance/eos/ passes, and each deliberately wrong file in bad/ fails, naming
+// file of the in-tree EOS plugins (plugins/*/conformance*.yaml, beside each plugin as in
+// sdk/template) passes, and each deliberately wrong file in tests/conformance/eos/bad/ fails, naming
 // the failing check (a wrong reference pressure, a wrong regime, a pressure jump at a regime
 // switch, c_s = 0 on the grid) or is refused as bad input (exit 2).
 #include <gtest/gtest.h>
@@ -68,12 +69,16 @@ fs::path write(const fs::path& dir, const std::string& name, const std::string& 
 
 TEST(EosConformance, EveryDataFilePasses) {
   std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(source_path("tests/conformance/eos")))
-    if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path());
+  for (const auto& plugin : fs::directory_iterator(source_path("plugins")))
+    if (plugin.is_directory())
+      for (const auto& e : fs::directory_iterator(plugin.path()))
+        if (e.is_regular_file() && e.path().extension() == ".yaml" && e.path().stem().string().starts_with("conformance"))
+          files.push_back(e.path());
   std::sort(files.begin(), files.end());
   ASSERT_GE(files.size(), 4u);
-  for (const char* required : {"ice.yaml", "basalt.yaml", "ideal-gas.yaml", "pure-ice-spheral.yaml"})
-    EXPECT_TRUE(fs::exists(source_path("tests/conformance/eos") / required)) << required;
+  for (const char* required : {"eos-tillotson/conformance-ice.yaml", "eos-tillotson/conformance-basalt.yaml",
+                               "eos-ideal-gas/conformance.yaml", "eos-tillotson/conformance-pure-ice-spheral.yaml"})
+    EXPECT_TRUE(fs::exists(source_path("plugins") / required)) << required;
   for (const auto& f : files) {
     const auto report = run(f);
     EXPECT_TRUE(report.ok) << f << "\n" << text(report);
@@ -83,7 +88,7 @@ TEST(EosConformance, EveryDataFilePasses) {
 }
 
 TEST(EosConformance, IceRunsEveryCheckOfTheDataFile) {
-  const auto report = run(source_path("tests/conformance/eos/ice.yaml"));
+  const auto report = run(source_path("plugins/eos-tillotson/conformance-ice.yaml"));
   EXPECT_EQ(report.eos, "tillotson");
   for (const char* name : {"reference_states[0]", "zero_pressure_at_reference", "positive_sound_speed_squared",
                            "continuity_at_regime_switches", "monotone_in_density_compressed"})
@@ -206,7 +211,7 @@ TEST(EosConformance, UnitsAndGridListsAreAccepted) {
 }
 
 TEST(EosConformance, CommandLineExitCodesAndJson) {
-  const CommandResult ok = ejecta_cli({"eos-conformance", "tests/conformance/eos/ice.yaml"});
+  const CommandResult ok = ejecta_cli({"eos-conformance", "plugins/eos-tillotson/conformance-ice.yaml"});
   EXPECT_EQ(ok.exit_code, 0) << ok.out << ok.err;
   EXPECT_NE(ok.out.find("PASS reference_states[0]: rho = 926.17 kg/m^3, u = 0 J/kg; P = 95647000 Pa"), std::string::npos)
       << ok.out;

@@ -1,6 +1,6 @@
 // eos.tillotson (Melosh 1989 form; Benz & Asphaug 1999 Table II presets), exercised directly.
 // Reference values are computed by hand from the formulas (the arithmetic is in the comments and
-// in tests/conformance/eos/ice.yaml); the LESSONS rules each get a test: the expanded form is
+// in plugins/eos-tillotson/conformance-ice.yaml); the LESSONS rules each get a test: the expanded form is
 // never chosen by density alone, regime switches are continuous, c_s^2 > 0 over the whole grid,
 // every extreme input gives finite output, NaN is an error that names the index.
 #include <gtest/gtest.h>

@@ -25,7 +25,7 @@ Subcommand add_eos_conformance_command(CLI::App& app) {
       "eos-conformance",
       "Check an EOS against a conformance data file: reference states, P(rho0, 0) = 0, c_s^2 > 0, "
       "continuity at regime switches, monotone P in the compressed regime");
-  cmd->add_option("data", args->data, "Conformance data file (tests/conformance/eos/*.yaml)")->required();
+  cmd->add_option("data", args->data, "Conformance data file (a plugin's conformance.yaml, e.g. plugins/eos-ideal-gas/conformance.yaml)")->required();
   cmd->add_flag("--json", args->json, "Print the report as JSON");
   return {cmd, [args]() -> int {
             core::Registry registry;

@@ -1,5 +1,6 @@
 # A deliberately wrong data file: the tester must FAIL it (exit 1) and name the failing check.
-# The correct pressure at rho = 926.17, u = 0 is 9.5647e7 Pa (see ../ice.yaml); 9.6e7 is wrong.
+# The correct pressure at rho = 926.17, u = 0 is 9.5647e7 Pa (see
+# plugins/eos-tillotson/conformance-ice.yaml); 9.6e7 is wrong.
 eos: tillotson
 parameters: {preset: ice}
 reference_states:

@@ -1,6 +1,6 @@
 # EOS conformance data: Tillotson with the Benz & Asphaug (1999) Table II ice preset, every
 # option at its default (cold_expanded: none, pressure_floor: 0 Pa, sound_speed_floor: 0.01).
-# Run it: ejecta eos-conformance tests/conformance/eos/ice.yaml
+# Run it: ejecta eos-conformance plugins/eos-tillotson/conformance-ice.yaml
 #
 # Constants: rho0 = 917 kg/m^3, A = B = 9.47e9 Pa, u0 = 1e7 J/kg, u_iv = 7.73e5 J/kg,
 # u_cv = 3.04e6 J/kg, a = 0.3, b = 0.1, alpha = 10, beta = 5; c0 = sqrt(A/rho0) = 3213.59 m/s.

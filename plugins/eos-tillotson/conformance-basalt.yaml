@@ -1,10 +1,10 @@
 # EOS conformance data: Tillotson with the Benz & Asphaug (1999) Table II basalt preset, every
 # option at its default (cold_expanded: none, pressure_floor: 0 Pa, sound_speed_floor: 0.01).
-# Run it: ejecta eos-conformance tests/conformance/eos/basalt.yaml
+# Run it: ejecta eos-conformance plugins/eos-tillotson/conformance-basalt.yaml
 #
 # Constants: rho0 = 2700 kg/m^3, A = B = 2.67e10 Pa, u0 = 4.87e8 J/kg, u_iv = 4.72e6 J/kg,
 # u_cv = 1.82e7 J/kg, a = 0.5, b = 1.5, alpha = 5, beta = 5; c0 = sqrt(A/rho0) = 3144.66 m/s.
-# Notation and formulas as in ice.yaml.
+# Notation and formulas as in conformance-ice.yaml.
 eos: tillotson
 parameters: {preset: basalt}
 units: {u_cv: 1.82e7 J/kg}

@@ -1,6 +1,6 @@
 # EOS conformance data: the ideal gas with gamma = 1.4 (Sod's shock tube), P = (gamma - 1) rho u,
 # c_s = sqrt(gamma (gamma - 1) u). reference_density keeps its default, 1 kg/m^3.
-# Run it: ejecta eos-conformance tests/conformance/eos/ideal-gas.yaml
+# Run it: ejecta eos-conformance plugins/eos-ideal-gas/conformance.yaml
 eos: ideal-gas
 parameters: {gamma: 1.4}
 reference_states:
