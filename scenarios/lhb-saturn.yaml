@@ -7,7 +7,7 @@
 #   ejecta mc scenarios/lhb-saturn.yaml            (about 10 s on 2 cores; docs/bombardment.md)
 #
 # Inputs and where they come from:
-# - radii and bulk densities: JPL satellite parameters (../shared/reference/mid-sized-moons.md);
+# - radii and bulk densities: JPL planetary satellite parameters (approximate mean radii);
 # - mean impact speeds of heliocentric comets: Zahnle et al. (2003, Icarus 163, 263) Table 1,
 #   read from the cratermaker code (MintonGroup); drawn from a Rayleigh distribution with that
 #   mean (an assumption: the seed does not give its speed distribution);

@@ -3,7 +3,7 @@
 #
 #   ejecta mc scenarios/lhb-uranus.yaml            (docs/bombardment.md)
 #
-# - radii and bulk densities: JPL (../shared/reference/mid-sized-moons.md);
+# - radii and bulk densities: JPL planetary satellite parameters (approximate mean radii);
 # - mean impact speeds: Zahnle et al. (2003) Table 1 (via cratermaker), Rayleigh-distributed;
 # - the number of impactors is the same assumed `per_area` as for Saturn (NOT from the seed).
 schema_version: 1

@@ -1,6 +1,7 @@
 #pragma once
 // The particles gravitationally bound to the largest remnant (the seed's measurement: "the
-// largest gravitationally bound mass", Appendix A; the method as DESIGN.md states it).
+// largest gravitationally bound mass", Appendix A: the frame of the lowest-potential particle,
+// the sum of the masses with negative total energy).
 //
 // Seed method: compute every particle's potential phi_i (tree_potential.hpp), move to the frame
 // of the particle with the lowest potential, v_ref = v_k with k = argmin phi, and count a

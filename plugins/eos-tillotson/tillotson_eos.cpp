@@ -18,9 +18,9 @@ constexpr const char* kLabel = "eos.tillotson";
 // <= 1e40 and z <= 1e20, so every term below stays finite for any finite parameter set.
 constexpr double kDensityGuardFraction = 1e-20;
 
-// Benz & Asphaug (1999) Table II in SI (../shared/reference/tillotson-benz-asphaug-1999.md,
-// cross-checked against miluphcuda, the Reinhardt & Stadel library, SWIFT and WoMa), and the
-// named variants users ask for.
+// Benz & Asphaug (1999) Table II in SI (Melosh 1989 convention: alpha on the quadratic term,
+// beta on the linear one; cross-checked against miluphcuda, the Reinhardt & Stadel library,
+// SWIFT and WoMa), and the named variants users ask for.
 //                                     rho0    A        B        u0      u_iv    u_cv    a    b    alpha beta
 constexpr TillotsonMaterial kBasalt{2700.0, 2.67e10, 2.67e10, 4.87e8, 4.72e6, 1.82e7, 0.5, 1.5, 5.0, 5.0};
 constexpr TillotsonMaterial kIce{917.0, 9.47e9, 9.47e9, 1.0e7, 7.73e5, 3.04e6, 0.3, 0.1, 10.0, 5.0};

@@ -16,12 +16,12 @@
 //   "hybrid"         rho <  rho0 and u_iv < u < u_cv  P = [(u - u_iv) P_e + (u_cv - u) P_c]
 //                                                         / (u_cv - u_iv)
 //   "expanded"       rho <  rho0 and u >= u_cv        P = P_e
-// The expanded form is never chosen by density alone (LESSONS: peers that did so dropped the
+// The expanded form is never chosen by density alone (peer codes that did so dropped the
 // hybrid regime and put a pressure jump at u_iv). P is continuous across rho = rho0 (both forms
 // equal a rho u + b rho u/omega there) and across u_iv and u_cv (by the interpolation).
 //
-// Sound speed: c_s^2 = dP/drho|_u + (P/rho^2) dP/du|_rho, analytic for each form (LESSONS: c_s^2,
-// not sqrt of dP/drho), from the pressure before the pressure floor; in the hybrid regime c_s^2
+// Sound speed: c_s^2 = dP/drho|_u + (P/rho^2) dP/du|_rho, analytic for each form (c_s^2, not
+// sqrt of dP/drho), from the pressure before the pressure floor; in the hybrid regime c_s^2
 // is interpolated in u like P (the usual convention, continuous at u_iv and u_cv; it is not the
 // derivative of the interpolated P, whose extra term (P_e - P_c)/(u_cv - u_iv) can make c_s^2
 // negative). Then c_s = sqrt(max(c_s^2, (sound_speed_floor c0)^2)), c0 = sqrt(A/rho0): c_s is
@@ -41,15 +41,15 @@
 //   sound_speed_floor: c_s >= sound_speed_floor * c0 (default 0.01: 1 % of c0).
 //   min_density: states below it are evaluated at min_density (default 0: off).
 //
-// Every finite input gives finite output (LESSONS: defined behaviour at the edges):
+// Every finite input gives finite output (defined behaviour at the edges):
 //   - u < 0 is evaluated as u = 0 (a cold state; negative u comes from integrator overshoot);
 //   - rho below max(min_density, 1e-20 rho0) is evaluated at that density (rho <= 0 included):
 //     the guard keeps 1/rho, 1/eta^2 and rho0/rho finite; exp(-alpha z^2) and exp(-beta z)
 //     underflow to 0 cleanly as rho -> 0, leaving P -> a rho u in the expanded regime;
 //   - rho = 1000 rho0 and u = 1000 u_cv are ordinary states;
 //   - a NaN or infinite rho or u is an error: sdk::RuntimeError naming the index and the values.
-// There is no ideal-gas fallback far above u_cv (LESSONS): the expanded form is used for every
-// u >= u_cv; as rho -> 0 it tends by itself to the ideal gas a rho u (gamma - 1 = a).
+// There is no ideal-gas fallback far above u_cv (as some codes have): the expanded form is used
+// for every u >= u_cv; as rho -> 0 it tends by itself to the ideal gas a rho u (gamma - 1 = a).
 //
 // Note for cold states far below rho0 with option none: the compressed form tends to B - A as
 // rho -> 0, which is 0 for the Benz & Asphaug presets (A = B) but +3.8 GPa for the Spheral

@@ -33,8 +33,8 @@ class DirectGravity final : public sdk::Gravity {
   double softening_length() const override;
   std::string approximations() const override;
 
-  // Pair interactions evaluated by the last compute(): N (N - 1), 64-bit (LESSONS: counts of
-  // pairs overflow 32 bits at N ~ 46,000).
+  // Pair interactions evaluated by the last compute(): N (N - 1), 64-bit (counts of pairs
+  // overflow 32 bits at N ~ 46,000).
   std::int64_t last_pair_count() const { return last_pair_count_; }
 
  private:

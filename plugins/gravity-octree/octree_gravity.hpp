@@ -44,7 +44,8 @@ struct OctreeOptions {
   int rebuild_every = 1;
 };
 
-// Interactions of the last compute() (64-bit: LESSONS).
+// Interactions of the last compute() (64-bit: counts of interactions pass 2^31 at a few 1e7
+// particles).
 struct OctreeStats {
   std::int64_t particle_interactions = 0;  // target-particle pairs
   std::int64_t node_interactions = 0;      // target-node (multipole) pairs

@@ -16,7 +16,7 @@ namespace {
 constexpr const char* kLabel = "scaling.power-law";
 
 // Benz & Asphaug (1999, Icarus 142, 5-20) Table III, gravity-regime term B rho R^b (cgs), with
-// the density of their Table II basalt (../shared/reference/tillotson-benz-asphaug-1999.md).
+// the density of their Table II basalt (2700 kg/m^3; plugins/eos-tillotson/tillotson_eos.cpp).
 // These rows agree with two public codes (OpenSPH's evalBenzAsphaugScalingLaw: 5 km/s
 // B = 0.5, b = 1.36; MarsDiskSimulation's qstar.py: 3 km/s B = 0.3, 5 km/s B = 0.5, b = 1.36).
 // Their ice rows are left out: two recollections of the table disagree about which velocity

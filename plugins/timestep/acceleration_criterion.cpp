@@ -111,7 +111,7 @@ double AccelerationCriterion::vote(const sdk::ParticleStore& store,
   last_length_ = L;
 
   // A body at rest (or in free fall with no forces yet) gives no constraint: +infinity, the
-  // "no vote" of the SDK. Never 0 (LESSONS: a zero step that nobody notices).
+  // "no vote" of the SDK. Never 0: a zero step that nobody notices stalls the run.
   if (a_max == 0.0) return std::numeric_limits<double>::infinity();
 
   // A2: dt = f sqrt(L / a_max).

@@ -1,6 +1,7 @@
-// The `ejecta` command line: plugins, describe, docs, exit codes, and the LESSONS rules that only a
-// whole run can show (every flag reaches resolved.yaml, resolved.yaml round-trips exactly,
-// --threads is honoured, non-ASCII log lines do not silence the log).
+// The `ejecta` command line: plugins, describe, docs, exit codes, and the rules (each from a bug
+// seen in a peer code) that only a whole run can show (every flag reaches resolved.yaml,
+// resolved.yaml round-trips exactly, --threads is honoured, non-ASCII log lines do not silence
+// the log).
 //
 // Every command runs from the source folder with EJECTA_PLUGIN_PATH emptied, so that what the
 // caller's environment holds cannot change the plugins found. Runs are tiny (6 nodes across, a
@@ -191,7 +192,7 @@ TEST(CliDescribe, UnknownNameIsBadInputWithASuggestion) {
   EXPECT_NE(r.err.find("(known: direct"), std::string::npos) << show(r);
 }
 
-// ---- every CLI flag reaches resolved.yaml (LESSONS: a CLI option parsed and then ignored) -------
+// ---- every CLI flag reaches resolved.yaml (no option parsed and then ignored) -----------------
 
 TEST(CliFlags, SetChangesTheResolvedScenario) {
   const auto base = ejecta({"check", "scenarios/verification/cold_collapse.yaml", "--json"});
@@ -247,7 +248,7 @@ TEST(CliFlags, RestartReachesResolvedYamlAndIsUsed) {
   EXPECT_TRUE(plain["run"]["restart"].IsNull());
 }
 
-// ---- resolved.yaml round-trips exactly (LESSONS: sentinels) ------------------------------------
+// ---- resolved.yaml round-trips exactly (sentinels such as infinity survive) ---------------------
 
 TEST(CliResolved, RoundTripsExactlyWithAnInfiniteValue) {
   const fs::path dir = scratch_dir();
@@ -327,7 +328,8 @@ TEST(CliExitCodes, BadInputIsTwo) {
   EXPECT_EQ(threads.exit_code, 2) << show(threads);
 }
 
-// LESSONS: a timestep of zero that nobody notices. The test plugin's constant criterion votes 0:
+// A timestep of zero must not go unnoticed (the run would spin forever). The test plugin's
+// constant criterion votes 0:
 // the run must stop with exit 1, naming the criterion, and say the step must be positive.
 TEST(CliExitCodes, ZeroStepIsARuntimeFailureNamingTheCriterion) {
   const fs::path dir = scratch_dir();
@@ -363,12 +365,12 @@ TEST(CliDocs, CommittedReferenceIsCurrent) {
   EXPECT_TRUE(read_text(committed) == r.out)
       << "docs/reference.md is stale (a parameter declaration changed): run `build/release/bin/ejecta docs` "
          "from the source folder and commit the result";
-  // Defaults in the reference are the declared ones (LESSONS: docs that contradict defaults).
+  // Defaults in the reference are the declared ones (docs must not contradict the defaults).
   EXPECT_NE(r.out.find("| `theta` | real | 0.5 |"), std::string::npos);
   EXPECT_NE(r.out.find("| `adaptive_softening` | boolean | false |"), std::string::npos);
 }
 
-// ---- logging survives non-ASCII text (LESSONS: logging that dies silently) ----------------------
+// ---- logging survives non-ASCII text (a log must not die silently on one character) -----------
 
 TEST(CliLogging, NonAsciiLineDoesNotSilenceTheNextOnes) {
   const fs::path dir = scratch_dir();
@@ -392,7 +394,7 @@ TEST(CliLogging, NonAsciiLineDoesNotSilenceTheNextOnes) {
   EXPECT_EQ(read_json(dir / "out" / "manifest.json")["status"], "finished");
 }
 
-// ---- --threads is honoured and reported (LESSONS: thread counts ignored) ------------------------
+// ---- --threads is honoured and reported (no backend may ignore the thread count) ---------------
 
 TEST(CliThreads, ManifestReportsTheFlag) {
   const fs::path dir = scratch_dir();

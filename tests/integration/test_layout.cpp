@@ -133,7 +133,8 @@ TEST(Layout, PluginsAndTheSdkIncludeOnlyTheSdk) {
 }
 
 TEST(Layout, TheTopLevelIsTheDesignCards) {
-  // DESIGN.md, "Layout (top level is fixed)"; the core's three parts each in its folder.
+  // The fixed top level (README.md, "Layout"; docs/architecture.md, "The pieces"); the core's
+  // three parts each in its folder.
   for (const char* p : {"core/runtime/include/ejecta/core", "core/runtime/src", "core/tools/include/ejecta/tools",
                         "core/tools/src", "core/cli/src", "sdk/include/ejecta/sdk", "plugins", "scenarios", "tests",
                         "docs"})

@@ -69,7 +69,7 @@ TEST(BombardmentCli, TheSameSeedGivesTheSameTablesOnOneOrTwoThreads) {
   }
   EXPECT_EQ(read_text(dir / "1" / "mc_summary.csv"), read_text(dir / "2" / "mc_summary.csv"));
   EXPECT_EQ(read_text(dir / "1" / "mc_counts.csv"), read_text(dir / "2" / "mc_counts.csv"));
-  // Every flag reaches resolved.yaml (LESSONS.md: no option parsed and then ignored).
+  // Every flag reaches resolved.yaml (no option parsed and then ignored).
   const std::string resolved = read_text(dir / "1" / "resolved.yaml");
   EXPECT_NE(resolved.find("runs: 50"), std::string::npos) << resolved;
   EXPECT_NE(resolved.find("threads: 1"), std::string::npos) << resolved;

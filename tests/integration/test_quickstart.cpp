@@ -60,7 +60,8 @@ TEST(Quickstart, RunsToTheEndWithEveryOutput) {
   const auto manifest = nlohmann::json::parse(read_text(q.out / "manifest.json"));
   EXPECT_EQ(manifest["status"], "finished");
   EXPECT_EQ(manifest["end"]["reason"], "end_time");
-  // Every component's approximations are named, the EOS and the analysis passes' too (LESSONS).
+  // Every component's approximations are named, the EOS and the analysis passes' too: an
+  // approximation that changes results must be visible in the manifest.
   const std::string approximations = manifest["approximations"].dump();
   for (const char* part : {"gravity.octree: ", "eos.tillotson (material ice): preset ice", "(no tension)",
                            "analysis.bound-mass: "})

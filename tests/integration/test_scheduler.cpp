@@ -1,5 +1,6 @@
 // The time loop seen from outside: steps land on output times and end_time, a body with no
-// forces still gets positive steps (LESSONS: dt = 0 for a body at rest), analysis cadences.
+// forces still gets positive steps (never dt = 0 for a body at rest: the run would spin
+// forever), analysis cadences.
 #include <gtest/gtest.h>
 
 #include <fstream>

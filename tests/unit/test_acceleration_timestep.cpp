@@ -1,5 +1,6 @@
 // timestep.acceleration (seed A2): dt = fraction * sqrt(L / a_max). Hand-computed votes, the
-// +infinity "no vote" of a body at rest (LESSONS: never 0), and the refusal of non-finite input.
+// +infinity "no vote" of a body at rest (never 0: a zero step stalls the run), and the refusal of
+// non-finite input.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>

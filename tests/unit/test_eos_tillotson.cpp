@@ -1,8 +1,9 @@
 // eos.tillotson (Melosh 1989 form; Benz & Asphaug 1999 Table II presets), exercised directly.
 // Reference values are computed by hand from the formulas (the arithmetic is in the comments and
-// in plugins/eos-tillotson/conformance-ice.yaml); the LESSONS rules each get a test: the expanded form is
-// never chosen by density alone, regime switches are continuous, c_s^2 > 0 over the whole grid,
-// every extreme input gives finite output, NaN is an error that names the index.
+// in plugins/eos-tillotson/conformance-ice.yaml); each corner where peer codes differ or err gets
+// a test: the expanded form is never chosen by density alone, regime switches are continuous,
+// c_s^2 > 0 over the whole grid, every extreme input gives finite output, NaN is an error that
+// names the index.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -109,7 +110,7 @@ TEST(Tillotson, IceHybridIsTheInterpolationInU) {
 }
 
 TEST(Tillotson, ExpandedFormIsNeverChosenByDensityAlone) {
-  // LESSONS: below rho0 with u_iv < u < u_cv the state is hybrid, and with u <= u_iv it uses the
+  // Below rho0 with u_iv < u < u_cv the state is hybrid, and with u <= u_iv it uses the
   // compressed form; a code choosing P_e for every rho < rho0 would give P_e here.
   const TillotsonEos eos = ice({{"pressure_floor", -kInf}});
   EXPECT_EQ(eos.regime(825.3, 2e6), "hybrid");
@@ -305,7 +306,7 @@ double numerical_c2(const TillotsonEos& eos, double rho, double u) {
 
 TEST(Tillotson, SoundSpeedSquaredIsTheAnalyticThermodynamicDerivative) {
   // Compressed, cold-expanded and expanded states (away from the switches), for both presets and
-  // the ramp: the analytic c_s^2 matches finite differences of P (LESSONS: c_s^2, not sqrt(dP/drho)).
+  // the ramp: the analytic c_s^2 matches finite differences of P (c_s^2, not sqrt(dP/drho)).
   struct Case {
     std::vector<std::pair<std::string, sdk::ParamValue>> params;
     double rho, u;
@@ -343,7 +344,7 @@ TEST(Tillotson, SoundSpeedSquaredIsTheAnalyticThermodynamicDerivative) {
   EXPECT_NEAR(e.state(rho, u).raw_sound_speed_squared, expected, 1e-12 * expected);
 }
 
-// ---- continuity at the regime switches (LESSONS) --------------------------------------------
+// ---- continuity at the regime switches (no pressure jump where the form changes) ------------
 
 // The values at x(1 - 1e-9) and x(1 + 1e-9) may differ by 1e-6 of their size plus 4 times their
 // change over the next 2e-9 x on either side: a steep but continuous P or c_s passes (c_s^2

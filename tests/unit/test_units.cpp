@@ -1,5 +1,6 @@
 // Units and quantities: SI values of every documented example, dimensions, scene units, and the
-// exact text of each error (error messages are part of the interface; see STYLE.md, Tests).
+// exact text of each error (error messages are part of the interface, tested as text, as the
+// scenarios of tests/errors/ are).
 #include <gtest/gtest.h>
 
 #include <cmath>

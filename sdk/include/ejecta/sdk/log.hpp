@@ -1,5 +1,6 @@
 #pragma once
-// Logging for plugins: UTF-8 narrow strings only (LESSONS.md: a wide-string log died silently).
+// Logging for plugins: UTF-8 narrow strings only (a wide-string log stream dies silently at the
+// first character it cannot convert).
 #include <string_view>
 
 #include "ejecta/sdk/export.hpp"

@@ -15,7 +15,7 @@
 namespace ejecta::sdk {
 
 // Neighbours of particle i: index[offset[i]] .. index[offset[i + 1] - 1], ascending. 64-bit
-// offsets: pair counts pass 2^31 long before particle counts do (LESSONS.md).
+// offsets: pair counts pass 2^31 long before particle counts do.
 struct NeighbourList {
   std::vector<std::int64_t> offset;  // size n + 1
   std::vector<std::uint32_t> index;

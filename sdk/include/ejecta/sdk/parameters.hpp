@@ -1,7 +1,7 @@
 #pragma once
 // Parameters are declared once per component (name, type, dimension, default or required, range,
 // doc). The same declaration validates YAML input, fills resolved.yaml, generates
-// docs/reference.md and `ejecta describe`. See STYLE.md (MOOSE validParams).
+// docs/reference.md and `ejecta describe` (as MOOSE's validParams() does).
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>

@@ -1,5 +1,5 @@
 # A deliberately wrong data file: rho = 825.3 < rho0 with u_iv < u < u_cv is hybrid, not expanded
-# (LESSONS: the expanded form is never chosen by density alone).
+# (the expanded form is never chosen by density alone: codes that did so lost the hybrid regime).
 eos: tillotson
 parameters: {preset: ice}
 reference_states:

@@ -1,7 +1,8 @@
 #pragma once
 // The registry maps (kind, name) to a component's factory, parameter schema, doc and version.
 // Entries made by a plugin keep the plugin's library loaded for as long as they, or any object
-// created from them, live (STYLE.md: objects keep their library alive).
+// created from them, live: code or data of a library must not outlive it (a shared_ptr deleter
+// holds the library, as in Boost.DLL's refcounting example).
 #include <cstdint>
 #include <filesystem>
 #include <memory>

@@ -1,8 +1,9 @@
 #pragma once
 // The EOS conformance tester: one YAML data file per material names an EOS component (in tree or
 // out, found through the plugin loader), its parameters, reference states computed by hand and
-// the generic checks every EOS must pass (LESSONS: c_s^2 > 0 everywhere in the conformance grid,
-// continuity at regime switches). After LAMMPS' YAML-driven force-style testers.
+// the generic checks every EOS must pass (c_s^2 > 0 everywhere in the conformance grid,
+// continuity at regime switches: where peer Tillotson codes went wrong). After LAMMPS'
+// YAML-driven force-style testers.
 //
 // Data file:
 //   eos: tillotson                       # component name (kind eos)

@@ -1,6 +1,6 @@
 #pragma once
-// Placement quality of one body's SPH nodes (DESIGN.md, "Analysis": neighbour spacing statistics,
-// density scatter, hydrostatic drift), used by `ejecta compare-placers` and by verification
+// Placement quality of one body's SPH nodes (neighbour spacing statistics, density scatter,
+// hydrostatic drift), used by `ejecta compare-placers` and by verification
 // checks. Two standalone measurements:
 //
 // measure_placement(): the nodes as placed, against the density the body was built with.
