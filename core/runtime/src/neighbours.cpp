@@ -84,7 +84,7 @@ void NeighbourSearch::build(ConstVec3Span x, double cell_size, const Domain& dom
                                         dims_[k] - 1);
     cell_of[i] = static_cast<std::uint32_t>(idx[0] + dims_[0] * (idx[1] + dims_[1] * idx[2]));
   }
-  // Counting sort by cell: stable, so particles keep their (Morton) order inside a cell.
+  // Counting sort by cell: stable, so particles keep their store order inside a cell.
   cell_start_.assign(ncell + 1, 0);
   for (std::size_t i = 0; i < n_; ++i) ++cell_start_[cell_of[i] + 1];
   std::partial_sum(cell_start_.begin(), cell_start_.end(), cell_start_.begin());

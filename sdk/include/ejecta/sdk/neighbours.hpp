@@ -1,9 +1,16 @@
 #pragma once
-// Neighbour search for particle methods (SPH, clump finding), implemented in the core and used
-// by plugins through this header. A uniform cell grid with cells at least as wide as the
-// largest search radius; queries return compressed (CSR) lists built in parallel and in a
-// deterministic order. Morton (Z-order) keys give the particle order that keeps neighbours
-// close in memory: the scheduler permutes the store with morton_order() now and then.
+// Neighbour search for particle methods (SPH), implemented in the core and used by plugins
+// through this header. A uniform cell grid: build() bins the particles into cells of at least
+// the side asked for (enlarged when the grid would have far more cells than particles), sorts
+// their indices by cell (stably: store order inside a cell) and copies their positions in that
+// order, so a query reads its candidates contiguously whatever the order of the store. A query
+// visits every cell its search radius reaches, so any cell size gives the same lists (cells
+// near the typical radius are fastest). The lists are compressed (CSR), built in parallel, with
+// ascending indices, the same for any thread count.
+//
+// Nothing here reorders the store, and nothing in the core does today: morton_keys() and
+// morton_order() (below) give the Z-order a caller may apply with ParticleStore::permute to keep
+// neighbours close in memory. (The octree, octree.hpp, sorts its own copy of the positions.)
 #include <cstdint>
 #include <span>
 #include <vector>

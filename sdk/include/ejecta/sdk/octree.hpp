@@ -1,8 +1,8 @@
 #pragma once
 // The core's octree over particle positions, used by plugins through this header (octree
-// gravity; later clump finding). Particles are sorted by their 63-bit Morton key within the
-// bounding cube, so every node owns a contiguous range of the sorted ("tree") order and a
-// subtree is a contiguous range of nodes:
+// gravity; the analysis passes' friends-of-friends clumps and tree potential). Particles are
+// sorted by their 63-bit Morton key within the bounding cube, so every node owns a contiguous
+// range of the sorted ("tree") order and a subtree is a contiguous range of nodes:
 //
 //   nodes are stored depth first: the children of node n (when it has any) start at n + 1, and
 //   next(n) is the first node after n's subtree. A walk that opens a node steps to n + 1; one
