@@ -24,7 +24,8 @@ target_include_directories(eos-murnaghan BEFORE PRIVATE \"${old}/include\")
 ")
 configure_and_build("the old plugin" "${proj}" "${proj}/build")
 
-set(expected "was built for plugin ABI ${old_major}.0, but this ejecta (${EJECTA_VERSION}) provides plugin ABI ${ABI_MAJOR}.${ABI_MINOR}: rebuild the plugin against this ejecta's SDK")
+# The copied headers keep this ejecta's minor version: only the major is older.
+set(expected "was built for plugin ABI ${old_major}.${ABI_MINOR}, but this ejecta (${EJECTA_VERSION}) provides plugin ABI ${ABI_MAJOR}.${ABI_MINOR}: rebuild the plugin against this ejecta's SDK")
 run("ejecta plugins" COMMAND "${EJECTA}" plugins ENV "EJECTA_PLUGIN_PATH=${proj}/build" OUTPUT out)
 expect_in("ejecta plugins" "${out}" "libejecta-eos-murnaghan.so" "refused: " "${expected}")
 
