@@ -23,6 +23,7 @@
 
 #include "commands.hpp"
 #include "ejecta/core/io/analysis_output.hpp"
+#include "ejecta/core/io/snapshot.hpp"
 #include "ejecta/core/plugin_loader.hpp"
 #include "ejecta/core/problems.hpp"
 #include "ejecta/core/registry.hpp"
@@ -31,6 +32,7 @@
 #include "ejecta/tools/verification/run_output.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/fields.hpp"
+#include "ejecta/sdk/format.hpp"
 
 namespace ejecta::cli {
 
@@ -68,9 +70,9 @@ sdk::ParticleStore store_of(const core::verification::Snapshot& s) {
   store.resize(n);
   if (s.velocity[0].empty() && n > 0)
     throw sdk::InputError("snapshot '" + s.path.string() + "' has no Velocities dataset");
-  auto x = store.vec3(field::position.name);
-  auto v = store.vec3(field::velocity.name);
-  auto m = store.real(field::mass.name);
+  auto x = store.get(field::position);
+  auto v = store.get(field::velocity);
+  auto m = store.get(field::mass);
   for (std::size_t i = 0; i < n; ++i) {
     x.set(i, {s.position[0][i], s.position[1][i], s.position[2][i]});
     v.set(i, {s.velocity[0][i], s.velocity[1][i], s.velocity[2][i]});
@@ -119,12 +121,6 @@ std::map<std::string, std::string> settings_by_pass(const Args& a) {
   return yaml;
 }
 
-std::string show(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
 int run(const Args& a) {
   if (a.threads > 0) omp_set_num_threads(a.threads);
   const fs::path path = a.snapshot;
@@ -163,7 +159,7 @@ int run(const Args& a) {
   for (auto& p : passes) p.pass->setup(store, scene);
 
   // The run's start, for passes that measure change since t = 0.
-  const fs::path first = path.parent_path() / "snapshot_0000.h5";
+  const fs::path first = path.parent_path() / io::snapshot_file_name(0);
   std::error_code ec;
   const bool have_first = fs::is_regular_file(first, ec) && !fs::equivalent(first, path, ec);
   const sdk::StepInfo step{snap.step, snap.time, 0.0};
@@ -187,12 +183,12 @@ int run(const Args& a) {
     }
     all[p.name] = json::parse(record);
     if (!a.json) {
-      std::cout << "analysis." << p.name << " of " << path.string() << " (t = " << show(snap.time) << " s, step "
-                << snap.step << ")\n";
+      std::cout << "analysis." << p.name << " of " << path.string() << " (t = " << sdk::format_number(snap.time)
+                << " s, step " << snap.step << ")\n";
       std::size_t width = 0;
       for (const auto& v : r.values) width = std::max(width, v.name.size());
       for (const auto& v : r.values) {
-        std::printf("  %-*s  %s", static_cast<int>(width), v.name.c_str(), show(v.value).c_str());
+        std::printf("  %-*s  %s", static_cast<int>(width), v.name.c_str(), sdk::format_number(v.value).c_str());
         if (!v.dimension.dimensionless()) std::printf(" %s", v.dimension.si_unit().c_str());
         std::printf("\n");
       }
