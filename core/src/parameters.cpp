@@ -4,6 +4,7 @@
 // naming the parameter, and a declaration error in a schema throws std::logic_error.
 #include "ejecta/sdk/parameters.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <stdexcept>
@@ -41,7 +42,16 @@ const char* held_type(const ParamValue& v) {
   return "unknown";
 }
 
-std::string quoted(std::string_view name) { return "'" + std::string(name) + "'"; }
+// Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "'" + a + "'" where
+// this is inlined.
+std::string wrapped(std::string_view text, char mark) {
+  std::string out(1, mark);
+  out.append(text);
+  out.push_back(mark);
+  return out;
+}
+
+std::string quoted(std::string_view name) { return wrapped(name, '\''); }
 
 }  // namespace
 
@@ -76,9 +86,11 @@ std::string ParamSpec::range_text() const {
   if (min_value && max_value)
     return number(*min_value) + (min_exclusive ? " < " : " <= ") + name + (max_exclusive ? " < " : " <= ") +
            bound(*max_value);
-  if (min_value) return name + (min_exclusive ? " > " : " >= ") + bound(*min_value);
-  if (max_value) return name + (max_exclusive ? " < " : " <= ") + bound(*max_value);
-  return {};
+  // Two finite bounds exclude infinity already; an open side says so when it is refused.
+  const std::string finite = finite_only ? ", finite" : "";
+  if (min_value) return name + (min_exclusive ? " > " : " >= ") + bound(*min_value) + finite;
+  if (max_value) return name + (max_exclusive ? " < " : " <= ") + bound(*max_value) + finite;
+  return finite_only ? "finite" : std::string{};
 }
 
 std::string ParamSpec::type_text() const {
@@ -180,6 +192,118 @@ ParamSpec& ParameterSchema::real_list(std::string name, Dimension d, std::string
   s.dimension = d;
   s.doc = std::move(doc);
   return add(std::move(s));
+}
+
+// -----------------------------------------------------------------------------------------------
+// Rules
+
+namespace {
+
+std::string code(std::string_view s) { return wrapped(s, '`'); }
+
+// "`a`", "`a` and `b`", "`a`, `b` and `c`"
+std::string listed(const std::vector<std::string>& items, const char* last) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == items.size() ? std::string(" ") + last + " " : ", ") + items[i];
+  return out;
+}
+
+std::vector<std::string> each(const std::vector<std::string>& items, auto format) {
+  std::vector<std::string> out;
+  for (const auto& i : items) out.push_back(format(i));
+  return out;
+}
+
+ParamRule rule(RuleKind kind, std::vector<std::string> keys, std::string key, std::string other,
+               std::vector<std::string> values) {
+  ParamRule r;
+  r.kind = kind;
+  r.keys = std::move(keys);
+  r.key = std::move(key);
+  r.other = std::move(other);
+  r.values = std::move(values);
+  return r;
+}
+
+}  // namespace
+
+const char* to_string(RuleKind k) {
+  switch (k) {
+    case RuleKind::one_of: return "one_of";
+    case RuleKind::at_most_one_of: return "at_most_one_of";
+    case RuleKind::needs: return "needs";
+    case RuleKind::only_with: return "only_with";
+    case RuleKind::required_with: return "required_with";
+  }
+  return "unknown";
+}
+
+std::string ParamRule::text() const {
+  std::string t;
+  auto with = [this] { return listed(each(values, [this](const std::string& v) { return code(other + ": " + v); }), "or"); };
+  switch (kind) {
+    case RuleKind::one_of: t = "exactly one of " + listed(each(keys, code), "and"); break;
+    case RuleKind::at_most_one_of: t = "at most one of " + listed(each(keys, code), "and"); break;
+    case RuleKind::needs: t = code(key) + " needs " + code(other); break;
+    case RuleKind::only_with: t = code(key) + " only with " + with(); break;
+    case RuleKind::required_with: t = code(key) + " required with " + with(); break;
+  }
+  return note.empty() ? t : t + " (" + note + ")";
+}
+
+std::vector<std::string> ParamRule::involved() const {
+  if (kind == RuleKind::one_of || kind == RuleKind::at_most_one_of) return keys;
+  return {key, other};
+}
+
+ParamRule& ParameterSchema::add_rule(ParamRule r) {
+  for (const auto& k : r.involved())
+    if (!find(k)) throw std::logic_error("ejecta: a rule names " + quoted(k) + ", which is not declared (declare the keys first)");
+  if ((r.kind == RuleKind::one_of || r.kind == RuleKind::at_most_one_of) && r.keys.size() < 2)
+    throw std::logic_error("ejecta: a one-of rule needs two keys or more");
+  if (r.kind == RuleKind::only_with || r.kind == RuleKind::required_with) {
+    const ParamSpec& other = *find(r.other);
+    if (r.values.empty()) throw std::logic_error("ejecta: the rule on " + quoted(r.key) + " names no values of " + quoted(r.other));
+    if (other.type != ParamType::choice && other.type != ParamType::string && other.type != ParamType::boolean)
+      throw std::logic_error("ejecta: a rule compares " + quoted(r.other) + " with words, so it must be a choice, string or boolean");
+    for (const auto& v : r.values) {
+      const bool known = other.type == ParamType::choice    ? std::find(other.choices.begin(), other.choices.end(), v) != other.choices.end()
+                         : other.type == ParamType::boolean ? v == "true" || v == "false"
+                                                            : true;
+      if (!known) throw std::logic_error("ejecta: " + quoted(v) + " is not a value of " + quoted(r.other));
+    }
+  }
+  // A default would always be there, so the key could never be missing.
+  if (r.kind == RuleKind::required_with && !std::holds_alternative<std::monostate>(find(r.key)->default_value))
+    throw std::logic_error("ejecta: " + quoted(r.key) + " has a default, so no rule can require it");
+  rules_.push_back(std::move(r));
+  return rules_.back();
+}
+
+ParamRule& ParameterSchema::one_of(std::vector<std::string> keys) {
+  return add_rule(rule(RuleKind::one_of, std::move(keys), {}, {}, {}));
+}
+
+ParamRule& ParameterSchema::at_most_one_of(std::vector<std::string> keys) {
+  return add_rule(rule(RuleKind::at_most_one_of, std::move(keys), {}, {}, {}));
+}
+
+ParamRule& ParameterSchema::needs(std::string key, std::string other) {
+  return add_rule(rule(RuleKind::needs, {}, std::move(key), std::move(other), {}));
+}
+
+ParamRule& ParameterSchema::only_with(std::string key, std::string other, std::vector<std::string> values) {
+  return add_rule(rule(RuleKind::only_with, {}, std::move(key), std::move(other), std::move(values)));
+}
+
+ParamRule& ParameterSchema::required_with(std::string key, std::string other, std::vector<std::string> values) {
+  return add_rule(rule(RuleKind::required_with, {}, std::move(key), std::move(other), std::move(values)));
+}
+
+void ParameterSchema::append(const ParameterSchema& other) {
+  for (const auto& s : other.specs_) add(s);
+  for (const auto& r : other.rules_) add_rule(r);
 }
 
 const ParamSpec* ParameterSchema::find(std::string_view name) const {

@@ -17,6 +17,7 @@ std::string with_unit(const std::string& v, const sdk::ParamSpec& s) {
   return v + " " + s.dimension.si_unit();
 }
 
+// The table, then the rules between keys as a list.
 std::string markdown_table(const sdk::ParameterSchema& schema) {
   if (schema.specs().empty()) return "No parameters.\n";
   std::ostringstream out;
@@ -24,6 +25,10 @@ std::string markdown_table(const sdk::ParameterSchema& schema) {
   for (const auto& s : schema.specs())
     out << "| `" << s.name << "` | " << s.type_text() << " | " << format_default(s) << " | " << s.range_text() << " | "
         << s.doc << " |\n";
+  if (!schema.rules().empty()) {
+    out << "\nRules:\n\n";
+    for (const auto& r : schema.rules()) out << "- " << r.text() << "\n";
+  }
   return out.str();
 }
 
@@ -87,6 +92,10 @@ std::string describe_component(const RegistryEntry& e) {
     out << "  " << s.name << "  (" << s.type_text() << ", default " << format_default(s);
     if (auto r = s.range_text(); !r.empty()) out << ", " << r;
     out << ")\n      " << s.doc << "\n";
+  }
+  if (!e.info.schema.rules().empty()) {
+    out << "\nRules:\n";
+    for (const auto& r : e.info.schema.rules()) out << "  " << r.text() << "\n";
   }
   return out.str();
 }

@@ -5,6 +5,8 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
+#include <map>
 #include <sstream>
 
 #include "ejecta/core/suggest.hpp"
@@ -46,16 +48,112 @@ bool check_range(Ctx& c, const YAML::Node& n, const std::string& path, const Par
                  const std::string& shown) {
   const bool low = s.min_value && (s.min_exclusive ? !(v > *s.min_value) : !(v >= *s.min_value));
   const bool high = s.max_value && (s.max_exclusive ? !(v < *s.max_value) : !(v <= *s.max_value));
-  if (std::isnan(v) || low || high) {
+  if (std::isnan(v) || low || high || (s.finite_only && std::isinf(v))) {
     c.error(n, path, path + " = " + shown + " is out of range: expected " + s.range_text());
     return false;
   }
   return true;
 }
 
+// What resolve_map knows of one key after checking it alone, for the rules between keys.
+struct KeyState {
+  explicit KeyState(const YAML::Node& n) : node(n) {}
+  YAML::Node node;        // its value in the file (undefined when absent)
+  bool present = false;   // given, with a value that is not null
+  bool failed = false;    // given, but the value was refused (that is reported already)
+  bool set = false;       // present, and for a key with a default a value other than the default
+  ParamValue value;       // resolved (the default when not given)
+};
+
+// The word a rule compares: a choice's or string's text, "true" / "false".
+std::string rule_word(const ParamValue& v) {
+  if (const auto* s = std::get_if<std::string>(&v)) return *s;
+  if (const auto* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
+  return {};
+}
+
+// "'a' and 'b'", "'a', 'b' or 'c'"
+std::string quoted_keys(const std::vector<std::string>& keys, const char* last) {
+  std::string out;
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == keys.size() ? std::string(" ") + last + " " : ", ") + "'" + keys[i] + "'";
+  return out;
+}
+
+// "`profile: power-law`", "`shape: box` or `shape: sphere`"
+std::string with_values(const sdk::ParamRule& r) {
+  std::string out;
+  for (std::size_t i = 0; i < r.values.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == r.values.size() ? " or " : ", ") + ("`" + r.other + ": " + r.values[i] + "`");
+  return out;
+}
+
+// A key's place in the file, to tell which of two keys came second; overrides come last.
+std::pair<int, int> file_order(const YAML::Node& n) {
+  const YAML::Mark m = n.Mark();
+  if (m.line < 0) return {std::numeric_limits<int>::max(), 0};
+  return {m.line, m.column};
+}
+
+// The schema's rules (sdk::ParamRule) on one map, once each key has been checked alone. A rule
+// that names a key whose value was refused is skipped: that key's error says what is wrong, and
+// the rule could only guess at the value meant.
+void check_rules(Ctx& c, const YAML::Node& map, const std::string& path, const ParameterSchema& schema,
+                 const std::map<std::string, KeyState>& keys) {
+  const std::string where = path.empty() ? "the scenario" : path;
+  const std::string prefix = path.empty() ? "" : path + ": ";
+  for (const auto& r : schema.rules()) {
+    bool skip = false;
+    for (const auto& k : r.involved()) skip = skip || keys.at(k).failed;
+    if (skip) continue;
+    switch (r.kind) {
+      case sdk::RuleKind::one_of:
+      case sdk::RuleKind::at_most_one_of: {
+        std::vector<std::string> set;
+        for (const auto& k : r.keys)
+          if (keys.at(k).set) set.push_back(k);
+        std::stable_sort(set.begin(), set.end(), [&](const auto& a, const auto& b) {
+          return file_order(keys.at(a).node) < file_order(keys.at(b).node);
+        });
+        if (set.size() > 1) {
+          const std::string& second = set[1];  // the first one given is not the mistake
+          c.error(keys.at(second).node, join_path(path, second),
+                  join_path(path, second) + ": give only one of " + quoted_keys(r.keys, "and") + " (" +
+                      (r.keys.size() == 2 ? std::string("both are set") : quoted_keys(set, "and") + " are set") + ")");
+        } else if (set.empty() && r.kind == sdk::RuleKind::one_of) {
+          c.error(map, path, prefix + "give exactly one of " + quoted_keys(r.keys, "and") + " (" +
+                                 (r.keys.size() == 2 ? "neither" : "none") + " is set)");
+        }
+        break;
+      }
+      case sdk::RuleKind::needs: {
+        const KeyState& k = keys.at(r.key);
+        if (k.set && std::holds_alternative<std::monostate>(keys.at(r.other).value))
+          c.error(k.node, join_path(path, r.key),
+                  join_path(path, r.key) + ": needs '" + r.other + "' as well; give " + r.other + " or remove " + r.key);
+        break;
+      }
+      case sdk::RuleKind::only_with: {
+        const KeyState& k = keys.at(r.key);
+        const std::string word = rule_word(keys.at(r.other).value);
+        if (k.set && std::find(r.values.begin(), r.values.end(), word) == r.values.end())
+          c.error(k.node, join_path(path, r.key),
+                  join_path(path, r.key) + ": only " + with_values(r) + " takes '" + r.key + "' (here " + r.other + " is " +
+                      (word.empty() ? std::string("unset") : word) + "); set " + r.other + ": " + r.values.front() +
+                      " or remove " + r.key);
+        break;
+      }
+      case sdk::RuleKind::required_with: {
+        const std::string word = rule_word(keys.at(r.other).value);
+        if (!keys.at(r.key).present && std::find(r.values.begin(), r.values.end(), word) != r.values.end())
+          c.error(map, path, "missing required key '" + r.key + "' in " + where + " (`" + r.other + ": " + word + "` needs it)");
+        break;
+      }
+    }
+  }
+}
+
 }  // namespace
-
-
 
 SourceLocation Ctx::where(const YAML::Node& n, const std::string& path) const {
   for (const auto& o : overrides)
@@ -229,26 +327,42 @@ std::vector<sdk::Parameters> resolve_map(Ctx& c, const YAML::Node& map, const st
     }
   }
   for (std::size_t i = 0; i < parts.size(); ++i) {
+    std::map<std::string, KeyState> states;
     for (const auto& s : parts[i].schema->specs()) {
       const std::string p = join_path(path, s.name);
       YAML::Node v = is_map ? map[s.name] : YAML::Node();
       ParamValue value;
+      // Copied, not assigned: assigning a yaml-cpp node writes through it (and a key the map
+      // lacks is an invalid node, which refuses that).
+      KeyState& state = states.emplace(s.name, KeyState(v)).first->second;
       if (v.IsDefined() && !v.IsNull()) {
-        if (auto conv = convert(c, v, p, s)) value = *conv;
-        else value = s.default_value;  // the problem is recorded; the default lets the other checks go on
+        state.present = true;
+        // On a problem (recorded), the default lets the other checks go on.
+        if (auto conv = convert(c, v, p, s)) {
+          value = *conv;
+        } else {
+          value = s.default_value;
+          state.failed = true;
+        }
         if (!s.component_kind.empty() && c.loader && std::holds_alternative<std::string>(value) &&
             std::find(s.choices.begin(), s.choices.end(), std::get<std::string>(value)) == s.choices.end() &&
-            !find_component(c, *c.loader, v, p, s.component_kind, std::get<std::string>(value), s.choices))
+            !find_component(c, *c.loader, v, p, s.component_kind, std::get<std::string>(value), s.choices)) {
           value = s.default_value;
+          state.failed = true;
+        }
+        state.set = state.failed || std::holds_alternative<std::monostate>(s.default_value) || value != s.default_value;
       } else if (s.is_required) {
         c.error(map, path, "missing required key '" + s.name + "' in " + (path.empty() ? "the scenario" : path) +
                                " (" + s.doc + ")");
       } else {
         value = s.default_value;
       }
+      state.value = value;
       result[i].set(s.name, value);
       out[s.name] = emit_value(value);
     }
+    // A map that is something else (a list, a word) is reported above; its keys are not known.
+    if (is_map || !map.IsDefined() || map.IsNull()) check_rules(c, map, path, *parts[i].schema, states);
   }
   return result;
 }

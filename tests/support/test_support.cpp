@@ -14,7 +14,20 @@
 #include <fstream>
 #include <sstream>
 
+#include "ejecta/core/scenario.hpp"
+#include "ejecta/sdk/error.hpp"
+
 namespace ejecta::test {
+
+std::string loader_refusal(const sdk::ParameterSchema& schema, const std::string& yaml_map, const std::string& source,
+                           const std::string& path) {
+  try {
+    (void)core::resolve_parameters(schema, yaml_map, source, path);
+  } catch (const sdk::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
 
 namespace fs = std::filesystem;
 

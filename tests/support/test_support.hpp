@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "ejecta/sdk/parameters.hpp"
+
 namespace ejecta::test {
 
 struct CommandResult {
@@ -43,5 +45,12 @@ std::filesystem::path scratch_dir();
 std::filesystem::path source_path(const std::string& relative);
 std::string read_text(const std::filesystem::path& path);
 std::string shell_quote(const std::string& s);
+
+// What the scenario loader says of a component's parameters given as a YAML map ("{G: 0}"): ""
+// when it accepts them, else its report (core::resolve_parameters, which locates each problem
+// in `source`). Components do not re-check their declared ranges, so this is where a bad value
+// is refused.
+std::string loader_refusal(const sdk::ParameterSchema& schema, const std::string& yaml_map,
+                           const std::string& source = "test", const std::string& path = "p");
 
 }  // namespace ejecta::test

@@ -214,8 +214,12 @@ int describe_command(const std::string& kind, const std::string& name, bool as_j
   for (const auto& s : e.info.schema.specs())
     params.push_back({{"name", s.name}, {"type", s.type_text()}, {"unit", s.dimension.si_unit()},
                       {"default", core::format_default(s)}, {"range", s.range_text()}, {"doc", s.doc}});
+  json rules = json::array();
+  for (const auto& r : e.info.schema.rules())
+    rules.push_back({{"kind", sdk::to_string(r.kind)}, {"keys", r.involved()}, {"values", r.values},
+                     {"note", r.note}, {"text", r.text()}});
   std::cout << json{{"kind", kind}, {"name", name}, {"version", e.info.version}, {"doc", e.info.doc},
-                    {"parameters", params}}.dump(2)
+                    {"parameters", params}, {"rules", rules}}.dump(2)
             << "\n";
   return kOk;
 }

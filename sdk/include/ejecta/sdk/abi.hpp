@@ -13,7 +13,10 @@
 // warnings); begin/save/restore/value_names; SceneInfo names the target body.
 // 5.0: ParamValue gains std::vector<double> (ParamType::real_list); the kinds "scaling"
 // (OutcomeModel) and "size-distribution" (SizeDistribution).
-#define EJECTA_ABI_MAJOR 5
+// 6.0: ParameterSchema holds rules between keys (ParamRule) and ParamSpec a finite flag, so the
+// schema a plugin registers has another layout; sdk::Declarations; Softening takes
+// SofteningOptions (softening_declarations() replaces add_softening_parameters).
+#define EJECTA_ABI_MAJOR 6
 #define EJECTA_ABI_MINOR 0
 
 #define EJECTA_STR2_(x) #x
