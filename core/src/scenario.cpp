@@ -251,19 +251,6 @@ Scenario load_scenario_text_unguarded(const std::string& text, const std::string
       body.radius = p[0].has("radius") ? p[0].real("radius") : 0.0;
       if (p[0].has("size")) body.size = p[0].vec3("size");
       if (b.IsMap()) {
-        // Given in the file (even with a bad value, already reported), not only converted.
-        auto given = [&](const char* key) { return b[key].IsDefined() && !b[key].IsNull(); };
-        const bool has_radius = given("radius"), has_size = given("size");
-        if (body.shape == sdk::BodyShape::sphere && !has_radius)
-          c.error(b, path, "missing required key 'radius' in " + path + " (the radius of a sphere body" +
-                               (has_size ? "; `size` is for `shape: box`" : "") + ")");
-        if (body.shape == sdk::BodyShape::sphere && has_size)
-          c.error(b["size"], path + ".size", path + ".size: only a box has edge lengths; add `shape: box`, or remove `size`" +
-                                                 std::string(has_radius ? "" : " and give `radius`"));
-        if (body.shape == sdk::BodyShape::box && !has_size)
-          c.error(b, path, "missing required key 'size' in " + path + " (the edge lengths of a box: [1 m, 0.1 m, 0.1 m])");
-        if (body.shape == sdk::BodyShape::box && has_radius)
-          c.error(b["radius"], path + ".radius", path + ".radius: a box body has `size`, not `radius`");
         if (p[0].has("size"))
           for (int k = 0; k < 3; ++k)
             if (!(body.size[k] > 0))
@@ -277,19 +264,9 @@ Scenario load_scenario_text_unguarded(const std::string& text, const std::string
       if (b.IsMap()) {
         auto given = [&](const char* key) { return b[key].IsDefined() && !b[key].IsNull(); };
         const std::string profile{profile_name(body.profile)};
-        // A profile name already reported as unknown says nothing about which keys belong.
-        const bool profile_known = !given("profile") || (b["profile"].IsScalar() && b["profile"].Scalar() == profile);
         if (body.shape == sdk::BodyShape::box && body.profile != ProfileKind::uniform)
           c.error(b["profile"], path + ".profile", path + ".profile: a box body is uniform; `profile: " + profile +
                                                        "` needs a sphere (`shape: sphere` with `radius`)");
-        if (profile_known && given("profile_exponent") && body.profile != ProfileKind::power_law)
-          c.error(b["profile_exponent"], path + ".profile_exponent",
-                  path + ".profile_exponent: only `profile: power-law` has an exponent (this body's profile is " + profile + ")");
-        if (profile_known && given("scale_radius") && body.profile != ProfileKind::plummer)
-          c.error(b["scale_radius"], path + ".scale_radius",
-                  path + ".scale_radius: only `profile: plummer` has a scale radius (this body's profile is " + profile + ")");
-        if (body.profile == ProfileKind::plummer && !given("scale_radius"))
-          c.error(b, path, "missing required key 'scale_radius' in " + path + " (the Plummer scale radius a of `profile: plummer`)");
         if (body.profile == ProfileKind::power_law && !given("profile_exponent"))
           b_out["profile_exponent"] = format_real(body.profile_exponent);  // resolved.yaml: every default explicit
       }
@@ -322,9 +299,7 @@ Scenario load_scenario_text_unguarded(const std::string& text, const std::string
       if (b.IsMap()) {
         const bool across = b["nodes_across"].IsDefined() && !b["nodes_across"].IsNull(),
                    count = b["count"].IsDefined() && !b["count"].IsNull();
-        if (across && count)
-          c.error(b, path, path + ": give exactly one of 'nodes_across' and 'count' (both are set)");
-        else if (!across && !count && name != impactor_name)
+        if (!across && !count && name != impactor_name)
           c.error(b, path, path + ": give exactly one of 'nodes_across' and 'count' (neither is set" +
                                (impactor_name.empty() ? std::string{} : "; only the impact's impactor may leave it to the node-mass match") + ")");
       }

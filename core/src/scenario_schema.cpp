@@ -71,6 +71,17 @@ const std::vector<CoreSection>& core_sections() {
                "time 2R / c_s (c_s at the mean density)").def(std::string{"gravity"});
       p.real("relax_damping", dim::none, "Damping time of the settling, in clock times: dv/dt = -v / tau")
           .def(0.25).positive();
+      // Which keys go together. Giving neither nodes_across nor count is refused by the loader
+      // except for the impact's impactor, which depends on another section.
+      p.required_with("radius", "shape", {"sphere"});
+      p.only_with("radius", "shape", {"sphere"});
+      p.required_with("size", "shape", {"box"});
+      p.only_with("size", "shape", {"box"});
+      p.at_most_one_of({"nodes_across", "count"})
+          .because("one is needed; only the impact's impactor may give neither, its count then matching the target's node mass");
+      p.only_with("profile_exponent", "profile", {"power-law"});
+      p.only_with("scale_radius", "profile", {"plummer"});
+      p.required_with("scale_radius", "profile", {"plummer"});
       s.push_back({"bodies.NAME", "One entry per body; the placer's own parameters sit beside these keys.", p});
     }
     {

@@ -1,5 +1,5 @@
 # A box body without its edge lengths.
-# expect: tests/errors/box_without_size.yaml:8:9: error: missing required key 'size' in bodies.cube (the edge lengths of a box: [1 m, 0.1 m, 0.1 m])
+# expect: tests/errors/box_without_size.yaml:8:9: error: missing required key 'size' in bodies.cube (`shape: box` needs it)
 schema_version: 1
 domain: {periodic: xyz, lower: [-1, -1, -1], upper: [1, 1, 1]}
 materials:

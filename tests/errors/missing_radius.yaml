@@ -1,5 +1,5 @@
 # A body without its required radius.
-# expect: tests/errors/missing_radius.yaml:6:5: error: missing required key 'radius' in bodies.sphere (the radius of a sphere body)
+# expect: tests/errors/missing_radius.yaml:6:5: error: missing required key 'radius' in bodies.sphere (`shape: sphere` needs it)
 schema_version: 1
 bodies:
   sphere:

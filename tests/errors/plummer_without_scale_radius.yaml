@@ -1,5 +1,5 @@
 # A Plummer profile needs its scale radius.
-# expect: tests/errors/plummer_without_scale_radius.yaml:5:11: error: missing required key 'scale_radius' in bodies.sphere (the Plummer scale radius a of `profile: plummer`)
+# expect: tests/errors/plummer_without_scale_radius.yaml:5:11: error: missing required key 'scale_radius' in bodies.sphere (`profile: plummer` needs it)
 schema_version: 1
 bodies:
   sphere: {radius: 1000 km, density: 1000 kg/m^3, profile: plummer, placer: grid, nodes_across: 6}

@@ -1,5 +1,5 @@
 # A sphere body (the default shape) given the edge lengths of a box.
-# expect: tests/errors/sphere_with_size.yaml:5:35: error: bodies.sphere.size: only a box has edge lengths; add `shape: box`, or remove `size`
+# expect: tests/errors/sphere_with_size.yaml:5:35: error: bodies.sphere.size: only `shape: box` takes 'size' (here shape is sphere); set shape: box or remove size
 schema_version: 1
 bodies:
   sphere: {radius: 1000 km, size: [1000 km, 1000 km, 1000 km], density: 1000 kg/m^3, placer: grid, nodes_across: 6}
