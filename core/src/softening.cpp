@@ -17,44 +17,38 @@ namespace {
 constexpr Dimension kGravitationalConstant = dim::length.pow(3) / (dim::mass * dim::time.pow(2));
 }  // namespace
 
-void add_softening_parameters(ParameterSchema& s) {
-  s.real("G", kGravitationalConstant,
-         "Gravitational constant; change it only to run in another unit system")
-      .def(constants::G)
-      .positive();
-  s.real("softening", dim::length,
-         "Fixed softening length eps for every particle; unset: softening_factor x the smallest "
-         "initial node spacing (or x h with adaptive_softening). The law is "
-         "physics.gravity.softening_kernel; with a kernel, forces are exactly Newtonian beyond "
-         "support x eps. 0 is allowed for Plummer only (unsoftened)")
-      .min(0.0);
-  s.real("softening_factor", dim::none,
-         "eps as a multiple of the smallest initial node spacing (default 1 for a kernel, 0.5 "
-         "for Plummer) or, with adaptive_softening, of each particle's h (default 1); used when "
-         "`softening` is unset")
-      .positive();
-  s.boolean("adaptive_softening",
-            "eps_i = softening_factor x h_i, following the smoothing lengths every step (needs "
-            "hydro and a kernel law). Off by default: without the correction terms for a "
-            "changing eps (Price & Monaghan 2007) energy is not conserved (the Evrard collapse "
-            "drifts by 1.7e-2 of the initial potential energy instead of 1e-4); named in the manifest when on")
-      .def(false);
+const Declarations<SofteningOptions>& softening_declarations() {
+  static const Declarations<SofteningOptions> d = [] {
+    Declarations<SofteningOptions> d;
+    d.real("G", &SofteningOptions::G, kGravitationalConstant,
+           "Gravitational constant; change it only to run in another unit system")
+        .positive()
+        .finite();
+    d.real("softening", &SofteningOptions::softening, dim::length,
+           "Fixed softening length eps for every particle; unset: softening_factor x the smallest "
+           "initial node spacing (or x h with adaptive_softening). The law is "
+           "physics.gravity.softening_kernel; with a kernel, forces are exactly Newtonian beyond "
+           "support x eps. 0 is allowed for Plummer only (unsoftened)")
+        .min(0.0)
+        .finite();
+    d.real("softening_factor", &SofteningOptions::factor, dim::none,
+           "eps as a multiple of the smallest initial node spacing (default 1 for a kernel, 0.5 "
+           "for Plummer) or, with adaptive_softening, of each particle's h (default 1); used when "
+           "`softening` is unset")
+        .positive()
+        .finite();
+    d.boolean("adaptive_softening", &SofteningOptions::adaptive,
+              "eps_i = softening_factor x h_i, following the smoothing lengths every step (needs "
+              "hydro and a kernel law). Off by default: without the correction terms for a "
+              "changing eps (Price & Monaghan 2007) energy is not conserved (the Evrard collapse "
+              "drifts by 1.7e-2 of the initial potential energy instead of 1e-4); named in the manifest when on");
+    return d;
+  }();
+  return d;
 }
 
-Softening::Softening(const Parameters& p, std::string label) : label_(std::move(label)) {
-  G_ = p.real("G");
-  if (p.has("softening")) fixed_ = p.real("softening");
-  if (p.has("softening_factor")) factor_ = p.real("softening_factor");
-  adaptive_ = p.has("adaptive_softening") && p.boolean("adaptive_softening");
-  // The scenario loader checks these ranges already; a component built directly (tests, other
-  // front ends) gets the same refusal.
-  if (!(std::isfinite(G_) && G_ > 0.0))
-    throw InputError(label_ + ": G must be a finite number > 0, got " + format_number(G_));
-  if (fixed_ && !(std::isfinite(*fixed_) && *fixed_ >= 0.0))
-    throw InputError(label_ + ": softening must be a finite length >= 0, got " + format_number(*fixed_) + " m");
-  if (factor_ && !(std::isfinite(*factor_) && *factor_ > 0.0))
-    throw InputError(label_ + ": softening_factor must be > 0, got " + format_number(*factor_));
-}
+Softening::Softening(const SofteningOptions& o, std::string label)
+    : label_(std::move(label)), G_(o.G), fixed_(o.softening), factor_(o.factor), adaptive_(o.adaptive) {}
 
 void Softening::setup(const std::optional<KernelTable>& kernel, const ParticleStore& store,
                       const SceneInfo& scene) {

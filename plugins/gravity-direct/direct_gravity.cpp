@@ -39,13 +39,10 @@ EJECTA_SIMD_CLONES __attribute__((noinline)) gravity::Sums plummer_sum(const gra
 
 }  // namespace
 
-sdk::ParameterSchema DirectGravity::schema() {
-  sdk::ParameterSchema s;
-  sdk::add_softening_parameters(s);
-  return s;
-}
+sdk::ParameterSchema DirectGravity::schema() { return sdk::softening_declarations().schema(); }
 
-DirectGravity::DirectGravity(const sdk::Parameters& parameters) : softening_(parameters, kLabel) {}
+DirectGravity::DirectGravity(const sdk::Parameters& parameters)
+    : softening_(sdk::softening_declarations().read(parameters), kLabel) {}
 
 void DirectGravity::bind(const sdk::GravityBindings& bindings) { kernel_ = bindings.softening_kernel; }
 

@@ -60,57 +60,44 @@ EJECTA_SIMD_CLONES __attribute__((noinline)) void evaluate_group(
   }
 }
 
-Criterion parse_criterion(const std::string& word) {
-  if (word == "relative") return Criterion::relative;
-  return Criterion::geometric;
-}
-
 }  // namespace
 
-sdk::ParameterSchema OctreeGravity::schema() {
-  sdk::ParameterSchema s;
-  sdk::add_softening_parameters(s);
-  s.real("theta", sdk::dim::none,
-         "Opening angle: a node of size l is used as a multipole when its centre of mass is farther "
-         "than l / theta + delta from every point of the target group (smaller: more accurate, "
-         "slower; 0.5 gives an rms force error of ~1e-4-1e-3, docs/benchmarks.md)")
-      .def(0.5)
-      .positive()
-      .max(1.5);
-  s.choice("criterion", {"geometric", "relative"},
-           "Opening criterion: geometric (theta), or relative (GADGET: G M l^2 / d^4 <= alpha |a_old|, "
-           "geometric on the first step)")
-      .def(std::string("geometric"));
-  s.real("alpha", sdk::dim::none, "Relative criterion's tolerance on the force error per node, as a fraction of |a|")
-      .def(0.005)
-      .positive();
-  s.boolean("quadrupole", "Quadrupole moments on the nodes (false: monopoles only, ~3x the error at equal theta)")
-      .def(true);
-  s.integer("leaf_size", "Largest number of particles in a tree leaf").def(std::int64_t{16}).min(1).max(1024);
-  s.integer("group_size", "Largest number of targets sharing one tree walk").def(std::int64_t{64}).min(1).max(4096);
-  s.integer("rebuild_every",
-            "Steps between tree rebuilds; in between the tree is refitted (boxes and moments recomputed "
-            "for the new positions, order kept). 1: rebuild every step")
-      .def(std::int64_t{1})
-      .min(1);
-  return s;
+const sdk::Declarations<OctreeOptions>& OctreeGravity::declarations() {
+  static const sdk::Declarations<OctreeOptions> d = [] {
+    using O = OctreeOptions;
+    sdk::Declarations<O> d;
+    d.include(&O::softening, sdk::softening_declarations());
+    d.real("theta", &O::theta, sdk::dim::none,
+           "Opening angle: a node of size l is used as a multipole when its centre of mass is farther "
+           "than l / theta + delta from every point of the target group (smaller: more accurate, "
+           "slower; 0.5 gives an rms force error of ~1e-4-1e-3, docs/benchmarks.md)")
+        .positive()
+        .max(1.5);
+    d.choice("criterion", &O::criterion, {{"geometric", Criterion::geometric}, {"relative", Criterion::relative}},
+             "Opening criterion: geometric (theta), or relative (GADGET: G M l^2 / d^4 <= alpha |a_old|, "
+             "geometric on the first step)");
+    d.real("alpha", &O::alpha, sdk::dim::none,
+           "Relative criterion's tolerance on the force error per node, as a fraction of |a|")
+        .positive()
+        .finite();
+    d.boolean("quadrupole", &O::quadrupole,
+              "Quadrupole moments on the nodes (false: monopoles only, ~3x the error at equal theta)");
+    d.integer("leaf_size", &O::leaf_size, "Largest number of particles in a tree leaf").min(1).max(1024);
+    d.integer("group_size", &O::group_size, "Largest number of targets sharing one tree walk").min(1).max(4096);
+    d.integer("rebuild_every", &O::rebuild_every,
+              "Steps between tree rebuilds; in between the tree is refitted (boxes and moments recomputed "
+              "for the new positions, order kept). 1: rebuild every step")
+        .min(1);
+    d.only_with("alpha", "criterion", {"relative"});
+    return d;
+  }();
+  return d;
 }
 
-OctreeGravity::OctreeGravity(const sdk::Parameters& p) : softening_(p, kLabel) {
-  options_.theta = p.real("theta");
-  options_.criterion = parse_criterion(p.string("criterion"));
-  options_.alpha = p.real("alpha");
-  options_.quadrupole = p.boolean("quadrupole");
-  options_.leaf_size = static_cast<int>(p.integer("leaf_size"));
-  options_.group_size = static_cast<int>(p.integer("group_size"));
-  options_.rebuild_every = static_cast<int>(p.integer("rebuild_every"));
-  if (!(options_.theta > 0.0 && options_.theta <= 1.5))
-    throw sdk::InputError(std::string(kLabel) + ": theta must be in (0, 1.5], got " + sdk::format_number(options_.theta));
-  if (!(options_.alpha > 0.0 && std::isfinite(options_.alpha)))
-    throw sdk::InputError(std::string(kLabel) + ": alpha must be > 0, got " + sdk::format_number(options_.alpha));
-  if (options_.leaf_size < 1 || options_.group_size < 1 || options_.rebuild_every < 1)
-    throw sdk::InputError(std::string(kLabel) + ": leaf_size, group_size and rebuild_every must be >= 1");
-}
+OctreeGravity::OctreeGravity(const sdk::Parameters& p) : OctreeGravity(declarations().read(p)) {}
+
+OctreeGravity::OctreeGravity(const OctreeOptions& options)
+    : options_(options), softening_(options.softening, kLabel) {}
 
 void OctreeGravity::bind(const sdk::GravityBindings& bindings) {
   if (!bindings.softening_kernel)

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "ejecta/sdk/declarations.hpp"
 #include "ejecta/sdk/gravity.hpp"
 #include "ejecta/sdk/octree.hpp"
 #include "ejecta/sdk/parameters.hpp"
@@ -35,6 +36,7 @@ namespace ejecta::plugins::gravity_octree {
 enum class Criterion { geometric, relative };
 
 struct OctreeOptions {
+  sdk::SofteningOptions softening;
   double theta = 0.5;
   Criterion criterion = Criterion::geometric;
   double alpha = 0.005;
@@ -67,9 +69,11 @@ struct WalkNode {
 class OctreeGravity final : public sdk::Gravity {
  public:
   static constexpr const char* name = "octree";
-  static sdk::ParameterSchema schema();
+  static const sdk::Declarations<OctreeOptions>& declarations();
+  static sdk::ParameterSchema schema() { return declarations().schema(); }
 
   explicit OctreeGravity(const sdk::Parameters& parameters);
+  explicit OctreeGravity(const OctreeOptions& options);
 
   void bind(const sdk::GravityBindings& bindings) override;
   void declare_fields(sdk::ParticleStore& store) override;

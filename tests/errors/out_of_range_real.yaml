@@ -1,5 +1,5 @@
 # A negative softening factor.
-# expect: tests/errors/out_of_range_real.yaml:7:47: error: physics.gravity.softening_factor = -1 is out of range: expected softening_factor > 0
+# expect: tests/errors/out_of_range_real.yaml:7:47: error: physics.gravity.softening_factor = -1 is out of range: expected softening_factor > 0, finite
 schema_version: 1
 bodies:
   sphere: {radius: 1000 km, density: 1000 kg/m^3, placer: grid, nodes_across: 6}

@@ -18,6 +18,7 @@
 #include "ejecta/sdk/fields.hpp"
 #include "ejecta/sdk/parameters.hpp"
 #include "ejecta/sdk/particles.hpp"
+#include "test_support.hpp"
 
 namespace {
 
@@ -193,10 +194,13 @@ TEST(DirectGravity, NoSofteningAndNoSpacingIsAnInputError) {
   }
 }
 
-TEST(DirectGravity, RejectsBadParametersWhenBuiltDirectly) {
-  EXPECT_THROW(DirectGravity(resolved({{"G", 0.0}})), sdk::InputError);
-  EXPECT_THROW(DirectGravity(resolved({{"softening_factor", -1.0}})), sdk::InputError);
-  EXPECT_THROW(DirectGravity(resolved({{"softening", -1.0}})), sdk::InputError);
+TEST(DirectGravity, TheDeclaredRangesRefuseBadParameters) {
+  // Refused where the parameters are read (the solver does not check them again).
+  const sdk::ParameterSchema schema = DirectGravity::schema();
+  for (const char* bad : {"{G: 0}", "{G: .inf}", "{softening_factor: -1}", "{softening_factor: .inf}", "{softening: -1}",
+                          "{softening: .inf}"})
+    EXPECT_NE(ejecta::test::loader_refusal(schema, bad).find("is out of range"), std::string::npos) << bad;
+  EXPECT_EQ(ejecta::test::loader_refusal(schema, "{softening: 0, G: 1}"), "");
   DirectGravity gravity(resolved({{"softening", 1.0}}));
   sdk::ParticleStore store;
   EXPECT_THROW(gravity.compute(store, sdk::StepInfo{}), sdk::RuntimeError);  // before setup()

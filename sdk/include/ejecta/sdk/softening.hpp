@@ -17,6 +17,8 @@
 #include <string>
 
 #include "ejecta/sdk/component.hpp"
+#include "ejecta/sdk/constants.hpp"
+#include "ejecta/sdk/declarations.hpp"
 #include "ejecta/sdk/export.hpp"
 #include "ejecta/sdk/kernel.hpp"
 #include "ejecta/sdk/parameters.hpp"
@@ -24,14 +26,23 @@
 
 namespace ejecta::sdk {
 
-// Declares G, softening, softening_factor and adaptive_softening in a solver's schema.
-EJECTA_API void add_softening_parameters(ParameterSchema& schema);
+// The keys G, softening, softening_factor and adaptive_softening.
+struct SofteningOptions {
+  double G = constants::G;
+  std::optional<double> softening;  // a fixed eps [m]
+  std::optional<double> factor;     // softening_factor
+  bool adaptive = false;            // adaptive_softening
+};
+
+// Their declarations, for a solver to include in its own:
+//   d.include(&MyOptions::softening, sdk::softening_declarations());
+EJECTA_API const Declarations<SofteningOptions>& softening_declarations();
 
 class EJECTA_API Softening {
  public:
   Softening() = default;
-  // From resolved parameters (add_softening_parameters); `label` names the solver in errors.
-  Softening(const Parameters& parameters, std::string label);
+  // `label` names the solver in errors.
+  Softening(const SofteningOptions& options, std::string label);
 
   double G() const { return G_; }
   // Fixes the law (kernel or Plummer) and the source of eps. Throws InputError when no eps can
