@@ -19,39 +19,27 @@ std::string format_real(double v) {
   return buf;
 }
 
-IdealGasOptions options_from(const sdk::Parameters& p) {
-  IdealGasOptions o;
-  o.gamma = p.real("gamma");
-  o.reference_density = p.real("reference_density");
-  return o;
-}
-
 }  // namespace
 
-sdk::ParameterSchema IdealGasEos::schema() {
-  sdk::ParameterSchema s;
-  s.real("gamma", sdk::dim::none, "Adiabatic index: P = (gamma - 1) rho u")
-      .def(5.0 / 3.0)
-      .min(1.0, true);
-  s.real("reference_density", sdk::dim::density,
-         "An ideal gas has no zero-pressure density: this is only the initial density of bodies "
-         "that do not give one (and rho_0 for the EOS conformance checks)")
-      .def(1.0)
-      .positive();
-  return s;
+const sdk::Declarations<IdealGasOptions>& IdealGasEos::declarations() {
+  static const sdk::Declarations<IdealGasOptions> d = [] {
+    sdk::Declarations<IdealGasOptions> d;
+    d.real("gamma", &IdealGasOptions::gamma, sdk::dim::none, "Adiabatic index: P = (gamma - 1) rho u")
+        .min(1.0, true)
+        .finite();
+    d.real("reference_density", &IdealGasOptions::reference_density, sdk::dim::density,
+           "An ideal gas has no zero-pressure density: this is only the initial density of bodies "
+           "that do not give one (and rho_0 for the EOS conformance checks)")
+        .positive()
+        .finite();
+    return d;
+  }();
+  return d;
 }
 
-IdealGasEos::IdealGasEos(const sdk::Parameters& parameters) : IdealGasEos(options_from(parameters)) {}
+IdealGasEos::IdealGasEos(const sdk::Parameters& parameters) : IdealGasEos(declarations().read(parameters)) {}
 
-IdealGasEos::IdealGasEos(const IdealGasOptions& options) : options_(options) {
-  // The scenario loader checks these ranges already; a component built directly gets the same.
-  if (!(std::isfinite(options_.gamma) && options_.gamma > 1.0))
-    throw sdk::InputError(std::string(kLabel) + ": gamma must be a finite number > 1, got " +
-                          format_real(options_.gamma));
-  if (!(std::isfinite(options_.reference_density) && options_.reference_density > 0.0))
-    throw sdk::InputError(std::string(kLabel) + ": reference_density must be a finite density > 0, got " +
-                          format_real(options_.reference_density) + " kg/m^3");
-}
+IdealGasEos::IdealGasEos(const IdealGasOptions& options) : options_(options) {}
 
 std::string IdealGasEos::approximations() const { return {}; }
 

@@ -10,6 +10,7 @@
 //   - a NaN or infinite rho or u is an error (sdk::RuntimeError naming the index and the value).
 // An ideal gas has no zero-pressure reference density; `reference_density` only gives bodies
 // that do not state a density their initial density (and the conformance tester its rho_0).
+#include "ejecta/sdk/declarations.hpp"
 #include "ejecta/sdk/eos.hpp"
 #include "ejecta/sdk/parameters.hpp"
 
@@ -23,7 +24,8 @@ struct IdealGasOptions {
 class IdealGasEos final : public sdk::Eos {
  public:
   static constexpr const char* name = "ideal-gas";
-  static sdk::ParameterSchema schema();
+  static const sdk::Declarations<IdealGasOptions>& declarations();
+  static sdk::ParameterSchema schema() { return declarations().schema(); }
 
   explicit IdealGasEos(const sdk::Parameters& parameters);
   explicit IdealGasEos(const IdealGasOptions& options);

@@ -35,6 +35,47 @@ std::string format_short(double v) {
 constexpr TillotsonMaterial kBasalt{2700.0, 2.67e10, 2.67e10, 4.87e8, 4.72e6, 1.82e7, 0.5, 1.5, 5.0, 5.0};
 constexpr TillotsonMaterial kIce{917.0, 9.47e9, 9.47e9, 1.0e7, 7.73e5, 3.04e6, 0.3, 0.1, 10.0, 5.0};
 
+constexpr TillotsonMaterial with(TillotsonMaterial m, double TillotsonMaterial::*constant, double value) {
+  m.*constant = value;
+  return m;
+}
+
+// Every preset, once: the choice words, the lookup and the doc of `preset` come from here.
+constexpr TillotsonPreset kPresets[] = {
+    {"ice", kIce, "Benz & Asphaug 1999 Table II"},
+    {"basalt", kBasalt, "Benz & Asphaug 1999 Table II"},
+    {"pure-ice-spheral", with(kIce, &TillotsonMaterial::B, 1.33e10), "ice with B = 1.33e10 Pa"},  // Spheral's "pure ice"
+    {"basalt-spheral", with(kBasalt, &TillotsonMaterial::rho0, 2900.0),
+     "basalt with rho0 = 2900 kg/m^3"},  // Spheral's basalt since 2022
+    {"ice-melosh", with(with(with(kIce, &TillotsonMaterial::rho0, 1293.0), &TillotsonMaterial::A, 1.07e10),
+                        &TillotsonMaterial::B, 6.5e10),
+     "Melosh 1989: rho0 = 1293, A = 1.07e10, B = 6.5e10"},
+};
+
+// "ice, basalt, pure-ice-spheral, ...", for messages.
+std::string listed_presets() {
+  std::string out;
+  for (const auto& p : kPresets) out += (out.empty() ? "" : ", ") + std::string(p.name);
+  return out;
+}
+
+// "ice or basalt (Benz & Asphaug 1999 Table II), pure-ice-spheral (ice with ...), ...": presets
+// from the same source are named together.
+std::string described_presets() {
+  std::string out;
+  const std::size_t n = std::size(kPresets);
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i + 1;
+    while (j < n && kPresets[j].source == kPresets[i].source) ++j;
+    out += out.empty() ? "" : ", ";
+    for (std::size_t k = i; k < j; ++k)
+      out += (k == i ? "" : k + 1 == j ? " or " : ", ") + std::string(kPresets[k].name);
+    out += " (" + std::string(kPresets[i].source) + ")";
+    i = j;
+  }
+  return out;
+}
+
 // The pressure-determining pieces of one form: P, dP/drho|_u and (dP/du|_rho)/rho. Keeping
 // dP/du divided by rho lets c_s^2 = dP/drho + (P/rho) * g avoid 1/rho^2.
 struct Form {
@@ -191,48 +232,61 @@ inline PointResult evaluate_point(const Coefficients& k, double rho_in, double u
                           format_real(u) + " J/kg");
 }
 
-ColdExpanded parse_cold(const std::string& word) {
-  if (word == "none") return ColdExpanded::none;
-  if (word == "zero-below-eta") return ColdExpanded::zero_below_eta;
-  if (word == "ramp") return ColdExpanded::ramp;
-  throw sdk::InputError(std::string(kLabel) + ": unknown cold_expanded '" + word +
-                        "' (known: none, zero-below-eta, ramp)");
-}
-
-struct MaterialField {
+// The ten constants: each optional (unset means the preset's), finite, and > 0 or >= 0.
+struct Constant {
   const char* name;
   double TillotsonMaterial::*member;
+  sdk::Dimension dimension;
+  bool positive;  // else >= 0
+  const char* doc;
 };
-constexpr MaterialField kMaterialFields[] = {
-    {"rho0", &TillotsonMaterial::rho0}, {"A", &TillotsonMaterial::A},       {"B", &TillotsonMaterial::B},
-    {"u0", &TillotsonMaterial::u0},     {"u_iv", &TillotsonMaterial::u_iv}, {"u_cv", &TillotsonMaterial::u_cv},
-    {"a", &TillotsonMaterial::a},       {"b", &TillotsonMaterial::b},       {"alpha", &TillotsonMaterial::alpha},
-    {"beta", &TillotsonMaterial::beta}};
+constexpr Constant kConstants[] = {
+    {"rho0", &TillotsonMaterial::rho0, sdk::dim::density, true, "Reference (zero-pressure, cold) density rho0"},
+    {"A", &TillotsonMaterial::A, sdk::dim::pressure, true, "Tillotson A (bulk-modulus term A mu)"},
+    {"B", &TillotsonMaterial::B, sdk::dim::pressure, false, "Tillotson B (term B mu^2)"},
+    {"u0", &TillotsonMaterial::u0, sdk::dim::specific_energy, true, "Tillotson E0 (in omega = u/(u0 eta^2) + 1)"},
+    {"u_iv", &TillotsonMaterial::u_iv, sdk::dim::specific_energy, false,
+     "Specific energy of incipient vaporisation: below rho0, states with u <= u_iv use the compressed form"},
+    {"u_cv", &TillotsonMaterial::u_cv, sdk::dim::specific_energy, true,
+     "Specific energy of complete vaporisation: below rho0, states with u >= u_cv use the expanded form "
+     "(u_iv < u < u_cv: interpolated); must exceed u_iv"},
+    {"a", &TillotsonMaterial::a, sdk::dim::none, false, "Tillotson a"},
+    {"b", &TillotsonMaterial::b, sdk::dim::none, false, "Tillotson b"},
+    {"alpha", &TillotsonMaterial::alpha, sdk::dim::none, false,
+     "Tillotson alpha, on the quadratic term exp(-alpha (rho0/rho - 1)^2) (Melosh 1989 convention)"},
+    {"beta", &TillotsonMaterial::beta, sdk::dim::none, false,
+     "Tillotson beta, on the linear term exp(-beta (rho0/rho - 1)) (Melosh 1989 convention)"},
+};
 
+const sdk::Declarations<TillotsonMaterial>& constant_declarations() {
+  static const sdk::Declarations<TillotsonMaterial> d = [] {
+    sdk::Declarations<TillotsonMaterial> d;
+    for (const Constant& c : kConstants) {
+      sdk::ParamSpec& s = d.real(c.name, c.member, c.dimension, std::string(c.doc) + "; default: the preset's");
+      s.no_default().finite();
+      if (c.positive) s.positive();
+      else s.min(0.0);
+    }
+    return d;
+  }();
+  return d;
+}
+
+// The preset's constants, then every constant the scenario gives; without a preset all ten are
+// needed, and the message lists the missing ones at once (one error, not ten).
 TillotsonOptions options_from(const sdk::Parameters& p) {
-  TillotsonOptions o;
-  o.preset = p.string("preset");
-  const std::optional<TillotsonMaterial> base = TillotsonEos::preset(o.preset);
-  if (!base && o.preset != "none")
-    throw sdk::InputError(std::string(kLabel) + ": unknown preset '" + o.preset + "'");
-  if (base) o.material = *base;
+  const auto& d = TillotsonEos::declarations();
+  TillotsonOptions base = d.defaults();
+  base.preset = d.read(p).preset;
+  const std::optional<TillotsonMaterial> preset = TillotsonEos::preset(base.preset);
+  if (preset) base.material = *preset;
   std::string missing;
-  for (const auto& f : kMaterialFields) {
-    if (p.has(f.name)) o.material.*f.member = p.real(f.name);
-    else if (!base) missing += std::string(missing.empty() ? "" : ", ") + f.name;
-  }
+  for (const auto& c : constant_declarations().schema().specs())
+    if (!preset && !p.has(c.name)) missing += (missing.empty() ? "" : ", ") + c.name;
   if (!missing.empty())
     throw sdk::InputError(std::string(kLabel) + ": no preset chosen and these material parameters are "
-                          "missing: " + missing + " (give them all, or choose a preset: ice, basalt, "
-                          "pure-ice-spheral, basalt-spheral, ice-melosh)");
-  o.cold_expanded = parse_cold(p.string("cold_expanded"));
-  o.cold_eta_cut = p.real("cold_eta_cut");
-  o.ramp_eta_high = p.real("ramp_eta_high");
-  o.ramp_eta_low = p.real("ramp_eta_low");
-  o.pressure_floor = p.real("pressure_floor");
-  o.sound_speed_floor = p.real("sound_speed_floor");
-  o.min_density = p.real("min_density");
-  return o;
+                          "missing: " + missing + " (give them all, or choose a preset: " + listed_presets() + ")");
+  return d.read(p, base);
 }
 
 void require(bool ok, const std::string& what, double value, const char* unit = "") {
@@ -253,141 +307,85 @@ const char* to_string(Regime r) {
   return "?";
 }
 
+std::span<const TillotsonPreset> TillotsonEos::presets() { return kPresets; }
+
 const std::vector<std::string>& TillotsonEos::preset_names() {
-  static const std::vector<std::string> names{"ice", "basalt", "pure-ice-spheral", "basalt-spheral",
-                                              "ice-melosh"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& p : kPresets) n.emplace_back(p.name);
+    return n;
+  }();
   return names;
 }
 
 std::optional<TillotsonMaterial> TillotsonEos::preset(std::string_view preset_name) {
-  if (preset_name == "ice") return kIce;
-  if (preset_name == "basalt") return kBasalt;
-  if (preset_name == "pure-ice-spheral") {  // Spheral's "pure ice": B = 1.33e10 Pa
-    TillotsonMaterial m = kIce;
-    m.B = 1.33e10;
-    return m;
-  }
-  if (preset_name == "basalt-spheral") {  // Spheral's basalt since 2022: rho0 = 2900 kg/m^3
-    TillotsonMaterial m = kBasalt;
-    m.rho0 = 2900.0;
-    return m;
-  }
-  if (preset_name == "ice-melosh") {  // Melosh (1989) ice: rho0 = 1293, A = 1.07e10, B = 6.5e10
-    TillotsonMaterial m = kIce;
-    m.rho0 = 1293.0;
-    m.A = 1.07e10;
-    m.B = 6.5e10;
-    return m;
-  }
+  for (const auto& p : kPresets)
+    if (p.name == preset_name) return p.material;
   return std::nullopt;
 }
 
-sdk::ParameterSchema TillotsonEos::schema() {
-  sdk::ParameterSchema s;
-  std::vector<std::string> presets{"none"};
-  for (const auto& n : preset_names()) presets.push_back(n);
-  s.choice("preset", presets,
-           "Material constants: ice or basalt (Benz & Asphaug 1999 Table II), pure-ice-spheral "
-           "(ice with B = 1.33e10 Pa), basalt-spheral (basalt with rho0 = 2900 kg/m^3), ice-melosh "
-           "(Melosh 1989: rho0 = 1293, A = 1.07e10, B = 6.5e10); none: give all ten constants. Any "
-           "constant given overrides the preset's")
-      .def(std::string("none"));
-  s.real("rho0", sdk::dim::density, "Reference (zero-pressure, cold) density rho0; default: the preset's").positive();
-  s.real("A", sdk::dim::pressure, "Tillotson A (bulk-modulus term A mu); default: the preset's").positive();
-  s.real("B", sdk::dim::pressure, "Tillotson B (term B mu^2); default: the preset's").min(0.0);
-  s.real("u0", sdk::dim::specific_energy, "Tillotson E0 (in omega = u/(u0 eta^2) + 1); default: the preset's").positive();
-  s.real("u_iv", sdk::dim::specific_energy,
-         "Specific energy of incipient vaporisation: below rho0, states with u <= u_iv use the "
-         "compressed form; default: the preset's")
-      .min(0.0);
-  s.real("u_cv", sdk::dim::specific_energy,
-         "Specific energy of complete vaporisation: below rho0, states with u >= u_cv use the "
-         "expanded form (u_iv < u < u_cv: interpolated); must exceed u_iv; default: the preset's")
-      .positive();
-  s.real("a", sdk::dim::none, "Tillotson a; default: the preset's").min(0.0);
-  s.real("b", sdk::dim::none, "Tillotson b; default: the preset's").min(0.0);
-  s.real("alpha", sdk::dim::none,
-         "Tillotson alpha, on the quadratic term exp(-alpha (rho0/rho - 1)^2) (Melosh 1989 "
-         "convention); default: the preset's")
-      .min(0.0);
-  s.real("beta", sdk::dim::none,
-         "Tillotson beta, on the linear term exp(-beta (rho0/rho - 1)) (Melosh 1989 convention); "
-         "default: the preset's")
-      .min(0.0);
-  s.choice("cold_expanded", {"none", "zero-below-eta", "ramp"},
-           "Cold expanded states (rho < rho0; the compressed form, also in the hybrid "
-           "interpolation): none = plain Tillotson, tension down to pressure_floor (Spheral, the "
-           "seed's study); zero-below-eta = P_c = 0 below eta = cold_eta_cut (miluphcuda); ramp = "
-           "P_c falls linearly to 0 from ramp_eta_high to ramp_eta_low (SWIFT)")
-      .def(std::string("none"));
-  s.real("cold_eta_cut", sdk::dim::none,
-         "eta = rho/rho0 below which P_c = 0; used only with cold_expanded: zero-below-eta")
-      .def(0.9)
-      .min(0.0, true)
-      .max(1.0);
-  s.real("ramp_eta_high", sdk::dim::none,
-         "eta at and above which the cold-expanded pressure is unchanged; used only with "
-         "cold_expanded: ramp")
-      .def(0.925)
-      .min(0.0, true)
-      .max(1.0);
-  s.real("ramp_eta_low", sdk::dim::none,
-         "eta at and below which the cold-expanded pressure is 0 (must be below ramp_eta_high); "
-         "used only with cold_expanded: ramp")
-      .def(0.875)
-      .min(0.0)
-      .max(1.0, true);
-  s.real("pressure_floor", sdk::dim::pressure,
-         "P = max(P, pressure_floor). 0: no tension, as in the seed's study; a negative value "
-         "allows tension down to it; -.inf: plain Tillotson, any tension")
-      .def(0.0)
-      .max(0.0);
-  s.real("sound_speed_floor", sdk::dim::none,
-         "c_s >= sound_speed_floor * c0, c0 = sqrt(A/rho0): keeps c_s real where the analytic "
-         "c_s^2 = dP/drho + P/rho^2 dP/du is small or negative (cold expanded states)")
-      .def(0.01)
-      .min(0.0, true)
-      .max(1.0);
-  s.real("min_density", sdk::dim::density,
-         "States below this density are evaluated at it (0: off; below 1e-20 rho0 the EOS always "
-         "evaluates at 1e-20 rho0, which keeps every term finite as rho -> 0)")
-      .def(0.0)
-      .min(0.0);
-  return s;
+const sdk::Declarations<TillotsonOptions>& TillotsonEos::declarations() {
+  static const sdk::Declarations<TillotsonOptions> d = [] {
+    using O = TillotsonOptions;
+    namespace dim = sdk::dim;
+    sdk::Declarations<O> d;
+    std::vector<std::string> presets{"none"};
+    for (const auto& n : preset_names()) presets.push_back(n);
+    d.choice("preset", &O::preset, presets,
+             "Material constants: " + described_presets() +
+                 "; none: give all ten constants. Any constant given overrides the preset's");
+    d.include(&O::material, constant_declarations());
+    d.choice("cold_expanded", &O::cold_expanded,
+             {{"none", ColdExpanded::none}, {"zero-below-eta", ColdExpanded::zero_below_eta}, {"ramp", ColdExpanded::ramp}},
+             "Cold expanded states (rho < rho0; the compressed form, also in the hybrid "
+             "interpolation): none = plain Tillotson, tension down to pressure_floor (Spheral, the "
+             "seed's study); zero-below-eta = P_c = 0 below eta = cold_eta_cut (miluphcuda); ramp = "
+             "P_c falls linearly to 0 from ramp_eta_high to ramp_eta_low (SWIFT)");
+    d.real("cold_eta_cut", &O::cold_eta_cut, dim::none,
+           "eta = rho/rho0 below which P_c = 0; used only with cold_expanded: zero-below-eta")
+        .min(0.0, true)
+        .max(1.0);
+    d.real("ramp_eta_high", &O::ramp_eta_high, dim::none,
+           "eta at and above which the cold-expanded pressure is unchanged; used only with "
+           "cold_expanded: ramp")
+        .min(0.0, true)
+        .max(1.0);
+    d.real("ramp_eta_low", &O::ramp_eta_low, dim::none,
+           "eta at and below which the cold-expanded pressure is 0 (must be below ramp_eta_high); "
+           "used only with cold_expanded: ramp")
+        .min(0.0)
+        .max(1.0, true);
+    d.real("pressure_floor", &O::pressure_floor, dim::pressure,
+           "P = max(P, pressure_floor). 0: no tension, as in the seed's study; a negative value "
+           "allows tension down to it; -.inf: plain Tillotson, any tension")
+        .max(0.0);
+    d.real("sound_speed_floor", &O::sound_speed_floor, dim::none,
+           "c_s >= sound_speed_floor * c0, c0 = sqrt(A/rho0): keeps c_s real where the analytic "
+           "c_s^2 = dP/drho + P/rho^2 dP/du is small or negative (cold expanded states)")
+        .min(0.0, true)
+        .max(1.0);
+    d.real("min_density", &O::min_density, dim::density,
+           "States below this density are evaluated at it (0: off; below 1e-20 rho0 the EOS always "
+           "evaluates at 1e-20 rho0, which keeps every term finite as rho -> 0)")
+        .min(0.0)
+        .finite();
+    d.only_with("cold_eta_cut", "cold_expanded", {"zero-below-eta"});
+    d.only_with("ramp_eta_high", "cold_expanded", {"ramp"});
+    d.only_with("ramp_eta_low", "cold_expanded", {"ramp"});
+    return d;
+  }();
+  return d;
 }
 
 TillotsonEos::TillotsonEos(const sdk::Parameters& parameters) : TillotsonEos(options_from(parameters)) {}
 
 TillotsonEos::TillotsonEos(const TillotsonOptions& options) : options_(options) {
-  // The scenario loader checks single ranges; these are the cross-checks, and the same refusals
-  // for a component built directly (tests, other front ends).
+  // The loader enforces each declared range; these checks relate two constants.
   const TillotsonMaterial& m = options_.material;
-  auto finite = [](double v) { return std::isfinite(v); };
-  require(finite(m.rho0) && m.rho0 > 0.0, "rho0 must be a finite density > 0", m.rho0, "kg/m^3");
-  require(finite(m.A) && m.A > 0.0, "A must be a finite pressure > 0", m.A, "Pa");
-  require(finite(m.B) && m.B >= 0.0, "B must be a finite pressure >= 0", m.B, "Pa");
-  require(finite(m.u0) && m.u0 > 0.0, "u0 must be a finite specific energy > 0", m.u0, "J/kg");
-  require(finite(m.u_iv) && m.u_iv >= 0.0, "u_iv must be a finite specific energy >= 0", m.u_iv, "J/kg");
-  require(finite(m.u_cv) && m.u_cv > m.u_iv,
-          "u_cv must be finite and above u_iv = " + format_short(m.u_iv) + " J/kg", m.u_cv, "J/kg");
-  require(finite(m.a) && m.a >= 0.0, "a must be finite and >= 0", m.a);
-  require(finite(m.b) && m.b >= 0.0, "b must be finite and >= 0", m.b);
-  require(finite(m.alpha) && m.alpha >= 0.0, "alpha must be finite and >= 0", m.alpha);
-  require(finite(m.beta) && m.beta >= 0.0, "beta must be finite and >= 0", m.beta);
+  require(m.u_cv > m.u_iv, "u_cv must be above u_iv = " + format_short(m.u_iv) + " J/kg", m.u_cv, "J/kg");
   const TillotsonOptions& o = options_;
-  require(finite(o.cold_eta_cut) && o.cold_eta_cut > 0.0 && o.cold_eta_cut <= 1.0,
-          "cold_eta_cut must be in (0, 1]", o.cold_eta_cut);
-  require(finite(o.ramp_eta_high) && o.ramp_eta_high > 0.0 && o.ramp_eta_high <= 1.0,
-          "ramp_eta_high must be in (0, 1]", o.ramp_eta_high);
-  require(finite(o.ramp_eta_low) && o.ramp_eta_low >= 0.0 && o.ramp_eta_low < o.ramp_eta_high,
-          "ramp_eta_low must be >= 0 and below ramp_eta_high = " + format_short(o.ramp_eta_high),
+  require(o.ramp_eta_low < o.ramp_eta_high, "ramp_eta_low must be below ramp_eta_high = " + format_short(o.ramp_eta_high),
           o.ramp_eta_low);
-  require(!std::isnan(o.pressure_floor) && o.pressure_floor <= 0.0,
-          "pressure_floor must be <= 0 (0: no tension; -.inf: none)", o.pressure_floor, "Pa");
-  require(finite(o.sound_speed_floor) && o.sound_speed_floor > 0.0 && o.sound_speed_floor <= 1.0,
-          "sound_speed_floor must be in (0, 1] (a fraction of c0 = sqrt(A/rho0))", o.sound_speed_floor);
-  require(finite(o.min_density) && o.min_density >= 0.0, "min_density must be a finite density >= 0",
-          o.min_density, "kg/m^3");
 }
 
 double TillotsonEos::reference_sound_speed() const {

@@ -55,10 +55,12 @@
 // rho -> 0, which is 0 for the Benz & Asphaug presets (A = B) but +3.8 GPa for the Spheral
 // "pure ice" variant (B = 1.33e10 Pa). That is plain Tillotson; zero-below-eta or ramp avoid it.
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "ejecta/sdk/declarations.hpp"
 #include "ejecta/sdk/eos.hpp"
 #include "ejecta/sdk/parameters.hpp"
 
@@ -76,6 +78,14 @@ struct TillotsonMaterial {
   double b = 0.0;      // dimensionless
   double alpha = 0.0;  // on the quadratic term exp(-alpha z^2)
   double beta = 0.0;   // on the linear term exp(-beta z)
+};
+
+// A named set of the ten constants. The one table of them (TillotsonEos::presets()) gives the
+// words of `preset`, the lookup and the preset's doc.
+struct TillotsonPreset {
+  std::string_view name;
+  TillotsonMaterial material;
+  std::string_view source;  // where the constants come from, for the doc
 };
 
 enum class ColdExpanded { none, zero_below_eta, ramp };
@@ -106,9 +116,11 @@ struct TillotsonState {
 class TillotsonEos final : public sdk::Eos {
  public:
   static constexpr const char* name = "tillotson";
-  static sdk::ParameterSchema schema();
-  // Preset names (ice, basalt, pure-ice-spheral, basalt-spheral, ice-melosh) and their values;
+  static const sdk::Declarations<TillotsonOptions>& declarations();
+  static sdk::ParameterSchema schema() { return declarations().schema(); }
+  // ice, basalt, pure-ice-spheral, basalt-spheral, ice-melosh (in that order), and by name:
   // nullopt for an unknown name and for "none".
+  static std::span<const TillotsonPreset> presets();
   static const std::vector<std::string>& preset_names();
   static std::optional<TillotsonMaterial> preset(std::string_view preset_name);
 

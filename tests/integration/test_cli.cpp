@@ -155,10 +155,11 @@ TEST(CliDescribe, GravityDirectPrintsItsParameters) {
   const auto r = ejecta({"describe", "gravity", "direct"});
   ASSERT_EQ(r.exit_code, 0) << show(r);
   EXPECT_NE(r.out.find("libejecta-gravity-direct.so"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("softening  (real [m], default unset, softening >= 0)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("softening_factor  (real, default unset, softening_factor > 0)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("G  (real [kg^-1 m^3 s^-2], default 6.6743e-11 kg^-1 m^3 s^-2, G > 0)"), std::string::npos)
+  EXPECT_NE(r.out.find("softening  (real [m], default unset, softening >= 0, finite)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("softening_factor  (real, default unset, softening_factor > 0, finite)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("G  (real [kg^-1 m^3 s^-2], default 6.6743e-11 kg^-1 m^3 s^-2, G > 0, finite)"), std::string::npos)
       << r.out;
+  EXPECT_EQ(r.out.find("Rules:"), std::string::npos) << "gravity.direct declares no rules\n" << r.out;
 }
 
 TEST(CliDescribe, GravityOctreePrintsItsParameters) {
@@ -180,8 +181,32 @@ TEST(CliDescribe, JsonHasTypesUnitsAndDefaults) {
   EXPECT_EQ(params["softening"]["type"], "real [m]");
   EXPECT_EQ(params["softening"]["unit"], "m");
   EXPECT_EQ(params["softening_factor"]["default"], "unset");  // depends on the law and the scene
-  EXPECT_EQ(params["softening_factor"]["range"], "softening_factor > 0");
+  EXPECT_EQ(params["softening_factor"]["range"], "softening_factor > 0, finite");
   EXPECT_FALSE(params["G"]["doc"].get<std::string>().empty());
+  EXPECT_TRUE(j["rules"].is_array() && j["rules"].empty()) << r.out;
+}
+
+TEST(CliDescribe, RulesBetweenKeysArePrinted) {
+  const auto r = ejecta({"describe", "eos", "tillotson"});
+  ASSERT_EQ(r.exit_code, 0) << show(r);
+  EXPECT_NE(r.out.find("\nRules:\n  `cold_eta_cut` only with `cold_expanded: zero-below-eta`\n"
+                       "  `ramp_eta_high` only with `cold_expanded: ramp`\n"),
+            std::string::npos)
+      << r.out;
+  const auto j_run = ejecta({"describe", "eos", "tillotson", "--json"});
+  ASSERT_EQ(j_run.exit_code, 0) << show(j_run);
+  const json j = json::parse(j_run.out);
+  ASSERT_EQ(j["rules"].size(), 3u) << j_run.out;
+  const json& first = j["rules"][0];
+  EXPECT_EQ(first["kind"], "only_with");
+  EXPECT_EQ(first["keys"], json({"cold_eta_cut", "cold_expanded"}));
+  EXPECT_EQ(first["values"], json({"zero-below-eta"}));
+  EXPECT_EQ(first["text"], "`cold_eta_cut` only with `cold_expanded: zero-below-eta`");
+  // The octree's one rule, and the integer limit of an int member.
+  const auto octree = ejecta({"describe", "gravity", "octree"});
+  EXPECT_NE(octree.out.find("Rules:\n  `alpha` only with `criterion: relative`\n"), std::string::npos) << octree.out;
+  EXPECT_NE(octree.out.find("rebuild_every  (integer, default 1, 1 <= rebuild_every <= 2147483647)"), std::string::npos)
+      << octree.out;
 }
 
 TEST(CliDescribe, UnknownNameIsBadInputWithASuggestion) {

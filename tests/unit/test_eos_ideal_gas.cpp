@@ -12,6 +12,7 @@
 #include "ejecta/sdk/eos.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/parameters.hpp"
+#include "test_support.hpp"
 
 namespace {
 
@@ -92,16 +93,15 @@ TEST(IdealGas, NonFiniteInputIsAnErrorNamingTheIndexAndValue) {
 }
 
 TEST(IdealGas, GammaMustExceedOne) {
-  for (double g : {1.0, 0.5, std::numeric_limits<double>::quiet_NaN()}) {
-    try {
-      IdealGasEos eos(resolved({{"gamma", g}}));
-      FAIL() << "gamma = " << g << " accepted";
-    } catch (const sdk::InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("eos.ideal-gas: gamma must be a finite number > 1, got"), std::string::npos);
-    }
-  }
-  EXPECT_THROW(IdealGasEos(resolved({{"reference_density", 0.0}})), sdk::InputError);
+  // Refused where the parameters are read (the EOS does not check them again).
   const sdk::ParameterSchema s = IdealGasEos::schema();
+  for (const char* g : {"1", "0.5", ".inf"})
+    EXPECT_NE(ejecta::test::loader_refusal(s, std::string("{gamma: ") + g + "}")
+                  .find("p.gamma = " + std::string(g) + " is out of range: expected gamma > 1, finite"),
+              std::string::npos)
+        << g;
+  EXPECT_NE(ejecta::test::loader_refusal(s, "{gamma: .nan}").find("NaN is not a valid value"), std::string::npos);
+  EXPECT_NE(ejecta::test::loader_refusal(s, "{reference_density: 0}"), "");
   EXPECT_TRUE(s.find("gamma")->min_exclusive);
   EXPECT_EQ(*s.find("gamma")->min_value, 1.0);
   EXPECT_EQ(s.find("reference_density")->dimension, sdk::dim::density);

@@ -14,6 +14,7 @@
 #include "ejecta/sdk/eos.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/parameters.hpp"
+#include "test_support.hpp"
 
 namespace {
 
@@ -200,13 +201,49 @@ TEST(Tillotson, ACustomParameterSetNeedsAllTenConstants) {
 
 TEST(Tillotson, CrossChecksOfTheConstantsAreRefusedWithTheValues) {
   EXPECT_EQ(input_error(resolved({{"preset", std::string("ice")}, {"u_cv", 5e5}})),
-            "eos.tillotson: u_cv must be finite and above u_iv = 773000 J/kg, got 500000 J/kg");
+            "eos.tillotson: u_cv must be above u_iv = 773000 J/kg, got 500000 J/kg");
   EXPECT_EQ(input_error(resolved({{"preset", std::string("ice")}, {"ramp_eta_low", 0.95}})),
-            "eos.tillotson: ramp_eta_low must be >= 0 and below ramp_eta_high = 0.925, got 0.95");
-  EXPECT_EQ(input_error(resolved({{"preset", std::string("ice")}, {"pressure_floor", 1e5}})),
-            "eos.tillotson: pressure_floor must be <= 0 (0: no tension; -.inf: none), got 100000 Pa");
-  EXPECT_EQ(input_error(resolved({{"preset", std::string("ice")}, {"sound_speed_floor", 0.0}})),
-            "eos.tillotson: sound_speed_floor must be in (0, 1] (a fraction of c0 = sqrt(A/rho0)), got 0");
+            "eos.tillotson: ramp_eta_low must be below ramp_eta_high = 0.925, got 0.95");
+  // A single value out of its declared range is refused where the parameters are read.
+  const sdk::ParameterSchema s = TillotsonEos::schema();
+  EXPECT_NE(ejecta::test::loader_refusal(s, "{preset: ice, pressure_floor: 1e5}")
+                .find("p.pressure_floor = 1e5 is out of range: expected pressure_floor <= 0"),
+            std::string::npos);
+  EXPECT_NE(ejecta::test::loader_refusal(s, "{preset: ice, sound_speed_floor: 0}")
+                .find("p.sound_speed_floor = 0 is out of range: expected 0 < sound_speed_floor <= 1"),
+            std::string::npos);
+  EXPECT_NE(ejecta::test::loader_refusal(s, "{preset: ice, rho0: .inf}").find("expected rho0 > 0, finite"), std::string::npos);
+}
+
+TEST(Tillotson, RampAndCutKeysOnlyWithTheirOption) {
+  const sdk::ParameterSchema s = TillotsonEos::schema();
+  EXPECT_NE(ejecta::test::loader_refusal(s, "{preset: ice, cold_eta_cut: 0.8}", "m.yaml", "materials.ice")
+                .find("m.yaml:1:29: error: materials.ice.cold_eta_cut: only `cold_expanded: zero-below-eta` takes "
+                      "'cold_eta_cut' (here cold_expanded is none); set cold_expanded: zero-below-eta or remove "
+                      "cold_eta_cut"),
+            std::string::npos);
+  EXPECT_EQ(ejecta::test::loader_refusal(s, "{preset: ice, cold_expanded: zero-below-eta, cold_eta_cut: 0.8}"), "");
+  EXPECT_NE(ejecta::test::loader_refusal(s, "{preset: ice, cold_expanded: zero-below-eta, ramp_eta_low: 0.5}")
+                .find("only `cold_expanded: ramp` takes 'ramp_eta_low'"),
+            std::string::npos);
+  // resolved.yaml writes every default: a key at its default value is not counted as set.
+  EXPECT_EQ(ejecta::test::loader_refusal(s, "{preset: ice, cold_eta_cut: 0.9, ramp_eta_high: 0.925, ramp_eta_low: 0.875}"),
+            "");
+}
+
+TEST(Tillotson, PresetNamesComeFromTheOneTable) {
+  const auto presets = TillotsonEos::presets();
+  ASSERT_EQ(presets.size(), TillotsonEos::preset_names().size());
+  const sdk::ParameterSchema schema = TillotsonEos::schema();  // outlives the reference below
+  const sdk::ParamSpec& preset = *schema.find("preset");
+  ASSERT_EQ(preset.choices.size(), presets.size() + 1);
+  EXPECT_EQ(preset.choices.front(), "none");
+  for (std::size_t i = 0; i < presets.size(); ++i) {
+    EXPECT_EQ(preset.choices[i + 1], presets[i].name);
+    EXPECT_EQ(TillotsonEos::preset_names()[i], presets[i].name);
+    EXPECT_NE(preset.doc.find(std::string(presets[i].name)), std::string::npos) << preset.doc;
+    EXPECT_NE(preset.doc.find(std::string(presets[i].source)), std::string::npos) << preset.doc;
+  }
 }
 
 TEST(Tillotson, SchemaDefaultsAreTheDocumentedOnes) {
