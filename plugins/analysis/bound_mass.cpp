@@ -12,22 +12,21 @@ namespace ejecta::plugins::analysis {
 
 namespace field = sdk::field;
 
-sdk::ParameterSchema BoundMass::schema() {
-  sdk::ParameterSchema s;
-  s.choice("method", {"seed", "iterated"},
-           "seed: one pass in the frame of the lowest-potential particle (the seed's method); iterated: "
-           "recompute the potential and the frame from the bound set until it stops changing")
-      .def(std::string{"seed"});
-  s.integer("max_iterations", "Largest number of recomputations of the iterated method").def(std::int64_t{50}).min(1);
-  add_potential_parameters(s);
-  return s;
+const sdk::Declarations<BoundOptions>& BoundMass::declarations() {
+  static const sdk::Declarations<BoundOptions> d = [] {
+    sdk::Declarations<BoundOptions> d;
+    d.choice("method", &BoundOptions::iterate, bound_methods,
+             "seed: one pass in the frame of the lowest-potential particle (the seed's method); iterated: "
+             "recompute the potential and the frame from the bound set until it stops changing");
+    d.integer("max_iterations", &BoundOptions::max_iterations, "Largest number of recomputations of the iterated method")
+        .min(1);
+    d.include(potential_declarations());
+    return d;
+  }();
+  return d;
 }
 
-BoundMass::BoundMass(const sdk::Parameters& p) {
-  options_ = potential_options(p);
-  options_.iterate = p.string("method") == "iterated";
-  options_.max_iterations = static_cast<int>(p.integer("max_iterations"));
-}
+BoundMass::BoundMass(const sdk::Parameters& p) : options_(declarations().read(p)) {}
 
 void BoundMass::declare_fields(sdk::ParticleStore& store) { store.declare(bound_field); }
 

@@ -6,6 +6,7 @@
 // bound_count, iterations, converged, seed_bound_fraction (the first pass's answer). The
 // particle field "bound" (BoundFlags in snapshots) marks the bound particles.
 #include "ejecta/sdk/analysis.hpp"
+#include "ejecta/sdk/declarations.hpp"
 #include "ejecta/sdk/parameters.hpp"
 #include "bound_set.hpp"
 
@@ -14,7 +15,8 @@ namespace ejecta::plugins::analysis {
 class BoundMass final : public sdk::Analysis {
  public:
   static constexpr const char* name = "bound-mass";
-  static sdk::ParameterSchema schema();
+  static const sdk::Declarations<BoundOptions>& declarations();
+  static sdk::ParameterSchema schema() { return declarations().schema(); }
   explicit BoundMass(const sdk::Parameters& p);
 
   void declare_fields(sdk::ParticleStore& store) override;

@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 
+#include "ejecta/sdk/constants.hpp"
 #include "ejecta/sdk/particles.hpp"
 
 namespace ejecta::plugins::analysis {
@@ -26,7 +27,7 @@ struct BoundOptions {
   int max_iterations = 50;
   double theta = 0.5;     // tree opening angle for the potential (0: direct sum)
   double softening = 0;   // Plummer length when the store has no smoothing lengths [m]
-  double G = 0;
+  double G = sdk::constants::G;
 };
 
 struct BoundSet {

@@ -78,23 +78,25 @@ std::vector<std::uint32_t> friends_of_friends(const sdk::ConstVec3Span& x, doubl
   return group;
 }
 
-sdk::ParameterSchema Clumps::schema() {
-  sdk::ParameterSchema s;
-  s.real("linking_length", sdk::dim::length, "Friends-of-friends linking length b; unset: linking_factor x spacing")
-      .positive();
-  s.real("linking_factor", sdk::dim::none, "b in units of the scene's initial node spacing, when linking_length is unset")
-      .def(1.5)
-      .positive();
-  s.integer("min_members", "Smallest clump counted and listed (smaller ones are debris: clump field -1)")
-      .def(std::int64_t{1})
-      .min(1);
-  return s;
+const sdk::Declarations<ClumpsOptions>& Clumps::declarations() {
+  static const sdk::Declarations<ClumpsOptions> d = [] {
+    using O = ClumpsOptions;
+    sdk::Declarations<O> d;
+    d.real("linking_length", &O::linking_length, sdk::dim::length,
+           "Friends-of-friends linking length b; unset: linking_factor x spacing")
+        .no_default()
+        .positive();
+    d.real("linking_factor", &O::linking_factor, sdk::dim::none,
+           "b in units of the scene's initial node spacing, when linking_length is unset")
+        .positive();
+    d.integer("min_members", &O::min_members, "Smallest clump counted and listed (smaller ones are debris: clump field -1)")
+        .min(1);
+    return d;
+  }();
+  return d;
 }
 
-Clumps::Clumps(const sdk::Parameters& p)
-    : linking_length_(p.has("linking_length") ? p.real("linking_length") : 0.0),
-      linking_factor_(p.real("linking_factor")),
-      min_members_(p.integer("min_members")) {}
+Clumps::Clumps(const sdk::Parameters& p) : options_(declarations().read(p)) {}
 
 void Clumps::declare_fields(sdk::ParticleStore& store) { store.declare(clump_field); }
 
@@ -103,7 +105,7 @@ std::vector<std::string> Clumps::value_names() const {
 }
 
 sdk::AnalysisResult Clumps::analyse(sdk::ParticleStore& store, const sdk::AnalysisContext& context) {
-  const double b = linking_length_ > 0 ? linking_length_ : linking_factor_ * context.scene.spacing;
+  const double b = options_.linking_length > 0 ? options_.linking_length : options_.linking_factor * context.scene.spacing;
   if (!(b > 0))
     throw sdk::InputError("analysis.clumps: the scene gives no node spacing for linking_factor (spacing = " +
                           sdk::format_number(context.scene.spacing) + " m): set analysis.clumps.linking_length");
@@ -151,7 +153,7 @@ sdk::AnalysisResult Clumps::analyse(sdk::ParticleStore& store, const sdk::Analys
   std::int64_t listed = 0;
   for (std::size_t r = 0; r < rank.size(); ++r) {
     const Clump& c = clumps[rank[r]];
-    if (static_cast<std::int64_t>(c.members) < min_members_) continue;
+    if (static_cast<std::int64_t>(c.members) < options_.min_members) continue;
     rank_of[rank[r]] = listed;
     cumulative += c.mass;
     const Eigen::Vector3d centre = c.mx / c.mass, vel = c.mv / c.mass;

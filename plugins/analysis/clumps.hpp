@@ -12,6 +12,7 @@
 // velocity): the fragment mass distribution. Field "clump" (ClumpIDs): the particle's rank, -1
 // in a clump below min_members.
 #include "ejecta/sdk/analysis.hpp"
+#include "ejecta/sdk/declarations.hpp"
 #include "ejecta/sdk/parameters.hpp"
 
 namespace ejecta::plugins::analysis {
@@ -19,10 +20,17 @@ namespace ejecta::plugins::analysis {
 // The friends-of-friends labels: group[i] is the smallest particle index of i's group.
 std::vector<std::uint32_t> friends_of_friends(const sdk::ConstVec3Span& x, double linking_length);
 
+struct ClumpsOptions {
+  double linking_length = 0;  // [m]; 0: unset, linking_factor x the scene's spacing
+  double linking_factor = 1.5;
+  std::int64_t min_members = 1;
+};
+
 class Clumps final : public sdk::Analysis {
  public:
   static constexpr const char* name = "clumps";
-  static sdk::ParameterSchema schema();
+  static const sdk::Declarations<ClumpsOptions>& declarations();
+  static sdk::ParameterSchema schema() { return declarations().schema(); }
   explicit Clumps(const sdk::Parameters& p);
 
   void declare_fields(sdk::ParticleStore& store) override;
@@ -30,8 +38,7 @@ class Clumps final : public sdk::Analysis {
   std::vector<std::string> value_names() const override;
 
  private:
-  double linking_length_ = 0, linking_factor_ = 0;
-  std::int64_t min_members_ = 1;
+  ClumpsOptions options_;
 };
 
 }  // namespace ejecta::plugins::analysis

@@ -35,10 +35,15 @@ Totals totals_of(const sdk::ParticleStore& store) {
   return t;
 }
 
-sdk::ParameterSchema Conservation::schema() {
-  sdk::ParameterSchema s;
-  s.real("warn_above", sdk::dim::none, "Log a warning when any of the three drifts exceeds this").def(1e-2).positive();
-  return s;
+const sdk::Declarations<ConservationOptions>& Conservation::declarations() {
+  static const sdk::Declarations<ConservationOptions> d = [] {
+    sdk::Declarations<ConservationOptions> d;
+    d.real("warn_above", &ConservationOptions::warn_above, sdk::dim::none,
+           "Log a warning when any of the three drifts exceeds this")
+        .positive();
+    return d;
+  }();
+  return d;
 }
 
 void Conservation::begin(const sdk::ParticleStore& store, const sdk::AnalysisContext& /*context*/) {

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "ejecta/sdk/analysis.hpp"
+#include "ejecta/sdk/declarations.hpp"
 #include "ejecta/sdk/parameters.hpp"
 
 namespace ejecta::plugins::analysis {
@@ -23,11 +24,16 @@ struct Totals {
 };
 Totals totals_of(const sdk::ParticleStore& store);
 
+struct ConservationOptions {
+  double warn_above = 1e-2;
+};
+
 class Conservation final : public sdk::Analysis {
  public:
   static constexpr const char* name = "conservation";
-  static sdk::ParameterSchema schema();
-  explicit Conservation(const sdk::Parameters& p) : warn_above_(p.real("warn_above")) {}
+  static const sdk::Declarations<ConservationOptions>& declarations();
+  static sdk::ParameterSchema schema() { return declarations().schema(); }
+  explicit Conservation(const sdk::Parameters& p) : warn_above_(declarations().read(p).warn_above) {}
 
   void begin(const sdk::ParticleStore& store, const sdk::AnalysisContext& context) override;
   sdk::AnalysisResult analyse(sdk::ParticleStore& store, const sdk::AnalysisContext& context) override;

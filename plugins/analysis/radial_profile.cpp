@@ -12,32 +12,34 @@ namespace ejecta::plugins::analysis {
 
 namespace field = sdk::field;
 
-sdk::ParameterSchema RadialProfile::schema() {
-  sdk::ParameterSchema s;
-  s.integer("bins", "Number of equal-width radial shells").def(std::int64_t{24}).min(1);
-  s.real("max_radius", sdk::dim::length, "Outer radius of the last shell; unset: the farthest bound particle").positive();
-  s.choice("particles", {"bound", "all"}, "Bin the bound particles only, or every particle within max_radius")
-      .def(std::string{"bound"});
-  s.choice("method", {"seed", "iterated"}, "How the bound remnant is found (as analysis.bound-mass.method)")
-      .def(std::string{"seed"});
-  add_potential_parameters(s);
-  return s;
+const sdk::Declarations<RadialProfileOptions>& RadialProfile::declarations() {
+  static const sdk::Declarations<RadialProfileOptions> d = [] {
+    using O = RadialProfileOptions;
+    sdk::Declarations<BoundOptions> remnant;
+    remnant.choice("method", &BoundOptions::iterate, bound_methods,
+                   "How the bound remnant is found (as analysis.bound-mass.method)");
+    remnant.include(potential_declarations());
+    sdk::Declarations<O> d;
+    d.integer("bins", &O::bins, "Number of equal-width radial shells").min(1);
+    d.real("max_radius", &O::max_radius, sdk::dim::length, "Outer radius of the last shell; unset: the farthest bound particle")
+        .no_default()
+        .positive();
+    d.choice("particles", &O::bound_only, {{"bound", true}, {"all", false}},
+             "Bin the bound particles only, or every particle within max_radius");
+    d.include(&O::remnant, remnant);
+    return d;
+  }();
+  return d;
 }
 
-RadialProfile::RadialProfile(const sdk::Parameters& p)
-    : options_(potential_options(p)),
-      bins_(p.integer("bins")),
-      max_radius_(p.has("max_radius") ? p.real("max_radius") : 0.0),
-      bound_only_(p.string("particles") == "bound") {
-  options_.iterate = p.string("method") == "iterated";
-}
+RadialProfile::RadialProfile(const sdk::Parameters& p) : options_(declarations().read(p)) {}
 
 std::vector<std::string> RadialProfile::value_names() const {
   return {"remnant_mass", "half_mass_radius", "central_density", "max_radius"};
 }
 
 sdk::AnalysisResult RadialProfile::analyse(sdk::ParticleStore& store, const sdk::AnalysisContext& /*context*/) {
-  const BoundSet s = find_bound(store, options_);
+  const BoundSet s = find_bound(store, options_.remnant);
   const std::size_t n = store.size();
   const auto x = store.vec3(field::position.name);
   const auto v = store.vec3(field::velocity.name);
@@ -45,7 +47,7 @@ sdk::AnalysisResult RadialProfile::analyse(sdk::ParticleStore& store, const sdk:
   std::vector<double> r(n);
   for (std::size_t i = 0; i < n; ++i) r[i] = (x[i] - s.centre).norm();
 
-  double r_max = max_radius_;
+  double r_max = options_.max_radius;
   if (r_max <= 0)
     for (std::size_t i = 0; i < n; ++i)
       if (s.bound[i]) r_max = std::max(r_max, r[i]);
@@ -74,11 +76,11 @@ sdk::AnalysisResult RadialProfile::analyse(sdk::ParticleStore& store, const sdk:
   for (const auto* f : {&field::density, &field::pressure, &field::internal_energy})
     if (store.has(f->name)) fields.push_back({f->name.c_str(), f->dimension, store.real(f->name)});
 
-  const auto nb = static_cast<std::size_t>(bins_);
+  const auto nb = static_cast<std::size_t>(options_.bins);
   const std::size_t nf = fields.size();
   std::vector<double> count(nb, 0), mass(nb, 0), speed(nb, 0), radial(nb, 0), sums(nb * nf, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    if ((bound_only_ && !s.bound[i]) || r[i] >= r_max) continue;
+    if ((options_.bound_only && !s.bound[i]) || r[i] >= r_max) continue;
     const auto b = std::min(nb - 1, static_cast<std::size_t>(r[i] / r_max * static_cast<double>(nb)));
     const Eigen::Vector3d dv = v[i] - s.velocity;
     count[b] += 1;

@@ -8,25 +8,31 @@
 // half_mass_radius (of the bound set), central_density (the first bin's mean SPH density, or
 // its shell density without hydro), max_radius.
 #include "ejecta/sdk/analysis.hpp"
+#include "ejecta/sdk/declarations.hpp"
 #include "ejecta/sdk/parameters.hpp"
 #include "bound_set.hpp"
 
 namespace ejecta::plugins::analysis {
 
+struct RadialProfileOptions {
+  std::int64_t bins = 24;
+  double max_radius = 0;  // [m]; 0: the farthest bound particle
+  bool bound_only = true;
+  BoundOptions remnant;   // how the bound set is found
+};
+
 class RadialProfile final : public sdk::Analysis {
  public:
   static constexpr const char* name = "radial-profile";
-  static sdk::ParameterSchema schema();
+  static const sdk::Declarations<RadialProfileOptions>& declarations();
+  static sdk::ParameterSchema schema() { return declarations().schema(); }
   explicit RadialProfile(const sdk::Parameters& p);
 
   sdk::AnalysisResult analyse(sdk::ParticleStore& store, const sdk::AnalysisContext& context) override;
   std::vector<std::string> value_names() const override;
 
  private:
-  BoundOptions options_;
-  std::int64_t bins_ = 24;
-  double max_radius_ = 0;  // 0: the farthest bound particle
-  bool bound_only_ = true;
+  RadialProfileOptions options_;
 };
 
 }  // namespace ejecta::plugins::analysis

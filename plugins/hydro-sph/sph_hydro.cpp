@@ -20,20 +20,6 @@ namespace field = sdk::field;
 const sdk::FieldSpec xsph_field{"xsph_velocity", sdk::FieldType::vec3, sdk::dim::speed, "",
                                 "XSPH correction added to the velocity in the drift"};
 
-SphOptions options_from(const sdk::Parameters& p) {
-  SphOptions o;
-  o.summation = p.string("density") == "summation";
-  if (p.has("eta")) o.eta = p.real("eta");
-  if (p.has("h_max")) o.h_max = p.real("h_max");
-  o.h_max_factor = p.real("h_max_factor");
-  o.h_min = p.real("h_min");
-  o.alpha = p.real("alpha");
-  o.beta = p.real("beta");
-  o.balsara = p.boolean("balsara");
-  o.xsph = p.real("xsph");
-  return o;
-}
-
 // Smoothing-length iteration of summation density: growth allowed per neighbour gather, the
 // number of gathers, and the relative tolerance on h.
 constexpr double kGrow = 1.3;
@@ -52,46 +38,48 @@ double typical_radius(std::vector<double> r) {
 
 }  // namespace
 
-sdk::ParameterSchema SphHydro::schema() {
-  sdk::ParameterSchema s;
-  s.choice("density", {"continuity", "summation"},
-           "How density is found: integrating the continuity equation (the seed's choice, Appendix A) "
-           "or by kernel summation over the neighbours")
-      .def(std::string{"continuity"});
-  s.real("eta", sdk::dim::none,
-         "Smoothing length in units of the local particle spacing, h = eta (m / rho)^(1/3) (sets the neighbour number); "
-         "unset: the kernel's recommended value (1.2 for the cubic spline, about 58 neighbours)")
-      .positive()
-      .max(3.0);
-  s.real("h_max", sdk::dim::length,
-         "Largest smoothing length; sets the density floor rho_min = m / h_max^3 (seed A4); unset: h_max_factor x the initial node spacing")
-      .positive();
-  s.real("h_max_factor", sdk::dim::none, "h_max in units of the smallest initial node spacing, when h_max is unset (seed: 'a few times')")
-      .def(4.0)
-      .positive();
-  s.real("h_min", sdk::dim::length, "Smallest smoothing length; 0: no limit").def(0.0).min(0.0);
-  s.real("alpha", sdk::dim::none, "Linear (bulk) artificial viscosity coefficient (Monaghan 1992)").def(1.0).min(0.0);
-  s.real("beta", sdk::dim::none, "Quadratic (von Neumann-Richtmyer) artificial viscosity coefficient").def(2.0).min(0.0);
-  s.boolean("balsara", "Scale the viscosity by the Balsara (1995) factor |div v| / (|div v| + |curl v|) to spare shear flows")
-      .def(false);
-  s.real("xsph", sdk::dim::none, "XSPH coefficient eps (Monaghan 1989): particles drift with the velocity smoothed by this fraction; 0: off")
-      .def(0.0)
-      .range(0.0, 1.0);
-  return s;
+const sdk::Declarations<SphOptions>& SphHydro::declarations() {
+  static const sdk::Declarations<SphOptions> d = [] {
+    using O = SphOptions;
+    namespace dim = sdk::dim;
+    sdk::Declarations<O> d;
+    d.choice("density", &O::summation, {{"continuity", false}, {"summation", true}},
+             "How density is found: integrating the continuity equation (the seed's choice, Appendix A) "
+             "or by kernel summation over the neighbours");
+    // eta and h_max: 0 in the struct stands for unset (the kernel's eta, h_max_factor x spacing).
+    d.real("eta", &O::eta, dim::none,
+           "Smoothing length in units of the local particle spacing, h = eta (m / rho)^(1/3) (sets the neighbour number); "
+           "unset: the kernel's recommended value (1.2 for the cubic spline, about 58 neighbours)")
+        .no_default()
+        .positive()
+        .max(3.0);
+    d.real("h_max", &O::h_max, dim::length,
+           "Largest smoothing length; sets the density floor rho_min = m / h_max^3 (seed A4); unset: h_max_factor x the initial node spacing")
+        .no_default()
+        .positive();
+    d.real("h_max_factor", &O::h_max_factor, dim::none,
+           "h_max in units of the smallest initial node spacing, when h_max is unset (seed: 'a few times')")
+        .positive();
+    d.real("h_min", &O::h_min, dim::length, "Smallest smoothing length; 0: no limit").min(0.0);
+    d.real("alpha", &O::alpha, dim::none, "Linear (bulk) artificial viscosity coefficient (Monaghan 1992)").min(0.0);
+    d.real("beta", &O::beta, dim::none, "Quadratic (von Neumann-Richtmyer) artificial viscosity coefficient").min(0.0);
+    d.boolean("balsara", &O::balsara,
+              "Scale the viscosity by the Balsara (1995) factor |div v| / (|div v| + |curl v|) to spare shear flows");
+    d.real("xsph", &O::xsph, dim::none,
+           "XSPH coefficient eps (Monaghan 1989): particles drift with the velocity smoothed by this fraction; 0: off")
+        .range(0.0, 1.0);
+    return d;
+  }();
+  return d;
 }
 
-SphHydro::SphHydro(const sdk::Parameters& parameters) : SphHydro(options_from(parameters)) {}
+SphHydro::SphHydro(const sdk::Parameters& parameters) : SphHydro(declarations().read(parameters)) {}
 
 SphHydro::SphHydro(const SphOptions& options) : options_(options) {
-  auto bad = [](const std::string& what) { throw sdk::InputError(std::string(kLabel) + ": " + what); };
-  if (options_.eta < 0 || options_.eta > 3) bad("eta must satisfy 0 < eta <= 3, got " + sdk::format_number(options_.eta));
-  if (options_.h_max < 0) bad("h_max must be > 0, got " + sdk::format_number(options_.h_max) + " m");
-  if (!(options_.h_max_factor > 0)) bad("h_max_factor must be > 0, got " + sdk::format_number(options_.h_max_factor));
-  if (options_.h_min < 0) bad("h_min must be >= 0, got " + sdk::format_number(options_.h_min) + " m");
+  // The loader enforces each declared range; this check relates two keys.
   if (options_.h_max > 0 && options_.h_min > options_.h_max)
-    bad("h_min (" + sdk::format_number(options_.h_min) + " m) is above h_max (" + sdk::format_number(options_.h_max) + " m)");
-  if (options_.alpha < 0 || options_.beta < 0) bad("alpha and beta must be >= 0");
-  if (options_.xsph < 0 || options_.xsph > 1) bad("xsph must satisfy 0 <= xsph <= 1, got " + sdk::format_number(options_.xsph));
+    throw sdk::InputError(std::string(kLabel) + ": h_min (" + sdk::format_number(options_.h_min) + " m) is above h_max (" +
+                          sdk::format_number(options_.h_max) + " m)");
 }
 
 void SphHydro::bind(sdk::HydroBindings bindings) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "ejecta/sdk/declarations.hpp"
 #include "ejecta/sdk/hydro.hpp"
 #include "ejecta/sdk/neighbours.hpp"
 #include "ejecta/sdk/parameters.hpp"
@@ -30,7 +31,8 @@ struct SphOptions {
 class SphHydro final : public sdk::Hydro {
  public:
   static constexpr const char* name = "sph";
-  static sdk::ParameterSchema schema();
+  static const sdk::Declarations<SphOptions>& declarations();
+  static sdk::ParameterSchema schema() { return declarations().schema(); }
 
   explicit SphHydro(const sdk::Parameters& parameters);
   explicit SphHydro(const SphOptions& options);

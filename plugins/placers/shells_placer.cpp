@@ -68,17 +68,18 @@ void unit_sphere_points(std::int64_t n, std::vector<Eigen::Vector3d>& out) {
 
 }  // namespace
 
-sdk::ParameterSchema ShellsPlacer::schema() {
-  sdk::ParameterSchema s;
-  s.boolean("rotate",
-            "Turn each shell by its own uniformly random rotation (seeded by the body's `seed`) so that the "
-            "shells' spirals do not line up; false: every spiral keeps its pole on +z")
-      .def(true);
-  return s;
+const sdk::Declarations<ShellsOptions>& ShellsPlacer::declarations() {
+  static const sdk::Declarations<ShellsOptions> d = [] {
+    sdk::Declarations<ShellsOptions> d;
+    d.boolean("rotate", &ShellsOptions::rotate,
+              "Turn each shell by its own uniformly random rotation (seeded by the body's `seed`) so that the "
+              "shells' spirals do not line up; false: every spiral keeps its pole on +z");
+    return d;
+  }();
+  return d;
 }
 
-ShellsPlacer::ShellsPlacer(const sdk::Parameters& parameters)
-    : rotate_(parameters.has("rotate") ? parameters.boolean("rotate") : true) {}
+ShellsPlacer::ShellsPlacer(const sdk::Parameters& parameters) : rotate_(declarations().read(parameters).rotate) {}
 
 sdk::Placement ShellsPlacer::place(const sdk::PlacementRequest& request) const {
   validate_request(request, kLabel);

@@ -2,15 +2,21 @@
 // placer.shells: concentric spherical shells of near-equal spacing (the seed's method (b),
 // section A: "on spherical shells"), each shell a golden-spiral point set turned by its own
 // random rotation so that the shells' spirals do not line up.
+#include "ejecta/sdk/declarations.hpp"
 #include "ejecta/sdk/parameters.hpp"
 #include "ejecta/sdk/placer.hpp"
 
 namespace ejecta::plugins::placers {
 
+struct ShellsOptions {
+  bool rotate = true;
+};
+
 class ShellsPlacer final : public sdk::Placer {
  public:
   static constexpr const char* name = "shells";
-  static sdk::ParameterSchema schema();  // rotate
+  static const sdk::Declarations<ShellsOptions>& declarations();
+  static sdk::ParameterSchema schema() { return declarations().schema(); }
 
   ShellsPlacer() = default;
   explicit ShellsPlacer(const sdk::Parameters& parameters);

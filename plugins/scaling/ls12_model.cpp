@@ -2,10 +2,10 @@
 
 #include <cmath>
 #include <cstddef>
-#include <cstdio>
 #include <string>
 
 #include "ejecta/sdk/constants.hpp"
+#include "ejecta/sdk/declarations.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/units.hpp"
 
@@ -15,12 +15,6 @@ namespace {
 constexpr const char* kLabel = "scaling.ls12";
 using sdk::constants::G;
 using sdk::constants::pi;
-
-std::string format_short(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 // The options folded into the constants the kernel needs, once per batch.
 struct Coefficients {
@@ -90,76 +84,68 @@ inline Ls12Terms kernel(const Coefficients& k, double M, double R, double m, dou
   return t;
 }
 
-SuperCatastrophicOnset parse_onset(const std::string& word) {
-  if (word == "seed") return SuperCatastrophicOnset::seed;
-  if (word == "ls12") return SuperCatastrophicOnset::ls12;
-  throw sdk::InputError(std::string(kLabel) + ": unknown super_catastrophic_onset '" + word + "' (known: seed, ls12)");
-}
+// What `preset` chooses: all the constants at once; the constants given beside it then override
+// its values (the declarations are read in order).
+struct Ls12Parameters {
+  Ls12Options constants;  // the seed's
+};
 
-Ls12Options options_from(const sdk::Parameters& p) {
-  const std::string preset = p.string("preset");
-  Ls12Options o;  // the seed's constants
-  if (preset == "ls12") {
-    o.mu_bar = 0.36;
-    o.onset = SuperCatastrophicOnset::ls12;
-  } else if (preset != "seed") {
-    throw sdk::InputError(std::string(kLabel) + ": unknown preset '" + preset + "' (known: seed, ls12)");
-  }
-  if (p.has("c_star")) o.c_star = p.real("c_star");
-  if (p.has("mu_bar")) o.mu_bar = p.real("mu_bar");
-  if (p.has("rho1")) o.rho1 = p.real("rho1");
-  if (p.has("eta")) o.eta = p.real("eta");
-  if (p.has("super_catastrophic_onset")) o.onset = parse_onset(p.string("super_catastrophic_onset"));
-  return o;
-}
-
-void require(bool ok, const std::string& what, double value) {
-  if (!ok) throw sdk::InputError(std::string(kLabel) + ": " + what + ", got " + format_short(value));
+const sdk::Declarations<Ls12Parameters>& declarations() {
+  static const sdk::Declarations<Ls12Parameters> d = [] {
+    Ls12Options ls12;  // the LS12 paper's (and collresolve's)
+    ls12.mu_bar = 0.36;
+    ls12.onset = SuperCatastrophicOnset::ls12;
+    sdk::Declarations<Ls12Parameters> d;
+    d.choice("preset", &Ls12Parameters::constants, {{"seed", Ls12Options{}}, {"ls12", ls12}},
+             "The constants: seed = the seed's Appendix B (c* = 1.9, mu_bar = 0.35, rho1 = 1000 kg/m^3, "
+             "eta = -1.5, super-catastrophic onset at M_tr = 0.1 M); ls12 = the LS12 paper's (mu_bar = "
+             "0.36, as also in collresolve, and the onset at M_tr = 0.1 (M + m)). Any constant given "
+             "overrides the preset's");
+    using O = Ls12Options;
+    sdk::Declarations<O> c;  // each unset: the preset's
+    c.real("c_star", &O::c_star, sdk::dim::none,
+           "c* of Q*_RD,gamma=1 = c* (4 pi / 5) rho1 G R_c1^2 (B7); default: the preset's (1.9)")
+        .no_default()
+        .positive()
+        .finite();
+    c.real("mu_bar", &O::mu_bar, sdk::dim::none,
+           "The velocity exponent mu_bar of B10 and B11 (LS12: 1/3 = energy scaling, 2/3 = momentum "
+           "scaling); default: the preset's (seed 0.35, ls12 0.36)")
+        .no_default()
+        .positive()
+        .max(1.0);
+    c.real("rho1", &O::rho1, sdk::dim::density,
+           "The reference density of R_c1, the radius of the combined mass (B5, B6); default: the "
+           "preset's (1000 kg/m^3)")
+        .no_default()
+        .positive()
+        .finite();
+    c.real("eta", &O::eta, sdk::dim::none,
+           "The exponent of the super-catastrophic power law M_tr = (M + m) (0.1 / 1.8^eta) "
+           "(Q_R / Q*_RD')^eta (B16); default: the preset's (-1.5)")
+        .no_default()
+        .max(0.0, true)
+        .finite();
+    c.choice("super_catastrophic_onset", &O::onset,
+             {{"seed", SuperCatastrophicOnset::seed}, {"ls12", SuperCatastrophicOnset::ls12}},
+             "Where the super-catastrophic regime starts (B14, B15): seed = where the linear law gives "
+             "M_tr = 0.1 M (the target mass, the seed's B14; M_tr jumps at V_sc from 0.1 M to "
+             "0.1 (M + m) ((2 - 0.2 M/(M+m))/1.8)^eta); ls12 = where it gives 0.1 (M + m) (the LS12 "
+             "paper; M_tr continuous at V_sc); default: the preset's")
+        .no_default();
+    d.include(&Ls12Parameters::constants, c);
+    return d;
+  }();
+  return d;
 }
 
 }  // namespace
 
-sdk::ParameterSchema Ls12Model::schema() {
-  sdk::ParameterSchema s;
-  s.choice("preset", {"seed", "ls12"},
-           "The constants: seed = the seed's Appendix B (c* = 1.9, mu_bar = 0.35, rho1 = 1000 kg/m^3, "
-           "eta = -1.5, super-catastrophic onset at M_tr = 0.1 M); ls12 = the LS12 paper's (mu_bar = "
-           "0.36, as also in collresolve, and the onset at M_tr = 0.1 (M + m)). Any constant given "
-           "overrides the preset's")
-      .def(std::string("seed"));
-  s.real("c_star", sdk::dim::none,
-         "c* of Q*_RD,gamma=1 = c* (4 pi / 5) rho1 G R_c1^2 (B7); default: the preset's (1.9)")
-      .positive();
-  s.real("mu_bar", sdk::dim::none,
-         "The velocity exponent mu_bar of B10 and B11 (LS12: 1/3 = energy scaling, 2/3 = momentum "
-         "scaling); default: the preset's (seed 0.35, ls12 0.36)")
-      .positive()
-      .max(1.0);
-  s.real("rho1", sdk::dim::density,
-         "The reference density of R_c1, the radius of the combined mass (B5, B6); default: the "
-         "preset's (1000 kg/m^3)")
-      .positive();
-  s.real("eta", sdk::dim::none,
-         "The exponent of the super-catastrophic power law M_tr = (M + m) (0.1 / 1.8^eta) "
-         "(Q_R / Q*_RD')^eta (B16); default: the preset's (-1.5)")
-      .max(0.0, true);
-  s.choice("super_catastrophic_onset", {"seed", "ls12"},
-           "Where the super-catastrophic regime starts (B14, B15): seed = where the linear law gives "
-           "M_tr = 0.1 M (the target mass, the seed's B14; M_tr jumps at V_sc from 0.1 M to "
-           "0.1 (M + m) ((2 - 0.2 M/(M+m))/1.8)^eta); ls12 = where it gives 0.1 (M + m) (the LS12 "
-           "paper; M_tr continuous at V_sc); default: the preset's");
-  return s;
-}
+sdk::ParameterSchema Ls12Model::schema() { return declarations().schema(); }
 
-Ls12Model::Ls12Model(const sdk::Parameters& parameters) : Ls12Model(options_from(parameters)) {}
+Ls12Model::Ls12Model(const sdk::Parameters& parameters) : Ls12Model(declarations().read(parameters).constants) {}
 
-Ls12Model::Ls12Model(const Ls12Options& options) : options_(options) {
-  const Ls12Options& o = options_;
-  require(std::isfinite(o.c_star) && o.c_star > 0.0, "c_star must be finite and > 0", o.c_star);
-  require(std::isfinite(o.mu_bar) && o.mu_bar > 0.0 && o.mu_bar <= 1.0, "mu_bar must be in (0, 1]", o.mu_bar);
-  require(std::isfinite(o.rho1) && o.rho1 > 0.0, "rho1 must be a finite density > 0 kg/m^3", o.rho1);
-  require(std::isfinite(o.eta) && o.eta < 0.0, "eta must be finite and < 0 (M_tr falls as Q_R grows)", o.eta);
-}
+Ls12Model::Ls12Model(const Ls12Options& options) : options_(options) {}
 
 std::vector<std::string> Ls12Model::regimes() const {
   return {"perfect-merging", "hit-and-run", "disruption", "super-catastrophic"};

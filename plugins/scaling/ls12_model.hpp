@@ -42,6 +42,7 @@ struct Ls12Options {
   double rho1 = 1000.0;  // B5 [kg m^-3]
   double eta = -1.5;     // B16
   SuperCatastrophicOnset onset = SuperCatastrophicOnset::seed;
+  bool operator==(const Ls12Options&) const = default;  // which preset's constants these are
 };
 
 // Every intermediate of B1-B17 for one collision, SI.

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 
+#include "ejecta/sdk/declarations.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/units.hpp"
 
@@ -80,35 +81,65 @@ struct Kernel {
   }
 };
 
-SpecificEnergy parse_energy(const std::string& word) {
-  if (word == "target") return SpecificEnergy::target;
-  if (word == "reduced") return SpecificEnergy::reduced;
-  if (word == "interacting") return SpecificEnergy::interacting;
-  throw sdk::InputError(std::string(kLabel) + ": unknown energy '" + word +
-                        "' (known: target, reduced, interacting)");
+// As the scenario gives them: B and b unset mean the preset's.
+struct PowerLawParameters {
+  std::string preset = "none";
+  std::optional<double> B, b;
+  SpecificEnergy energy = SpecificEnergy::target;
+};
+
+const sdk::Declarations<PowerLawParameters>& declarations() {
+  static const sdk::Declarations<PowerLawParameters> d = [] {
+    std::vector<std::string> choices{"none"};
+    std::string listed;
+    for (const PowerLawPreset& p : PowerLawModel::presets()) {
+      choices.emplace_back(p.name);
+      listed += (listed.empty() ? "" : "; ") + std::string(p.name) + " (B = " + format_short(p.B) +
+                " J/kg, b = " + format_short(p.b) + ": " + std::string(p.source) + ")";
+    }
+    using P = PowerLawParameters;
+    sdk::Declarations<P> d;
+    d.choice("preset", &P::preset, choices,
+             "B and b of a published Q*_D = B (R / 1 m)^b, B in SI: " + listed +
+                 ". The ba99 rows are the gravity-regime term Q_D = B rho R^b (cgs) of Benz & Asphaug (1999, "
+                 "Icarus 142, 5-20), B_SI = 1e-4 B_cgs rho_cgs 100^b. none: give B and b. B or b given "
+                 "override the preset's");
+    d.real("B", &P::B, sdk::dim::specific_energy,
+           "Q*_D of a 1 m target, in Q*_D = B (R / 1 m)^b; required without a preset, else default: "
+           "the preset's")
+        .positive()
+        .finite();
+    d.real("b", &P::b, sdk::dim::none,
+           "The exponent b of Q*_D = B (R / 1 m)^b; required without a preset, else default: the preset's")
+        .finite();
+    d.choice("energy", &P::energy,
+             {{"target", SpecificEnergy::target}, {"reduced", SpecificEnergy::reduced}, {"interacting", SpecificEnergy::interacting}},
+             "The specific impact energy Q compared with Q*_D: target = m v^2 / (2 M), the kinetic "
+             "energy per target mass (Benz & Asphaug's definition); reduced = Q_R = mu v^2 / (2 (M + m)) "
+             "with mu = M m / (M + m) (LS12's), = target x (M / (M + m))^2; interacting = m' v^2 / (2 M) "
+             "with m' = alpha m the impactor mass that intercepts the target (seed B1-B3: l = (R + r)(1 - "
+             "sin theta), alpha = (3 r l^2 - l^3) / (4 r^3) for l < 2 r, else 1), as in the seed author's "
+             "collision_outcome.m; = target x alpha, and the only choice that uses r and the angle");
+    return d;
+  }();
+  return d;
 }
 
+// The preset's B and b, overridden by any given; without a preset both are needed (one message
+// naming what is missing).
 PowerLawOptions options_from(const sdk::Parameters& p) {
-  const std::string preset_name = p.string("preset");
-  const std::optional<PowerLawPreset> preset = PowerLawModel::preset(preset_name);
-  if (!preset && preset_name != "none")
-    throw sdk::InputError(std::string(kLabel) + ": unknown preset '" + preset_name + "' (known: none, " +
-                          preset_names() + ")");
-  PowerLawOptions o;
-  if (preset) {
-    o.B = preset->B;
-    o.b = preset->b;
-  }
-  const bool has_B = p.has("B"), has_b = p.has("b");
-  if (has_B) o.B = p.real("B");
-  if (has_b) o.b = p.real("b");
-  if (!preset && !(has_B && has_b)) {
-    const char* missing = !has_B && !has_b ? "B and b" : (!has_B ? "B" : "b");
+  const PowerLawParameters given = declarations().read(p);
+  const std::optional<PowerLawPreset> preset = PowerLawModel::preset(given.preset);
+  if (!preset && !(given.B && given.b)) {
+    const char* missing = !given.B && !given.b ? "B and b" : (!given.B ? "B" : "b");
     throw sdk::InputError(std::string(kLabel) + ": no preset chosen and " + missing +
                           " missing (give B [J/kg] and b of Q*_D = B (R / 1 m)^b, or choose a preset: " +
                           preset_names() + ")");
   }
-  o.energy = parse_energy(p.string("energy"));
+  PowerLawOptions o;
+  o.B = given.B ? *given.B : preset->B;
+  o.b = given.b ? *given.b : preset->b;
+  o.energy = given.energy;
   return o;
 }
 
@@ -138,47 +169,11 @@ std::optional<PowerLawPreset> PowerLawModel::preset(std::string_view preset_name
   return std::nullopt;
 }
 
-sdk::ParameterSchema PowerLawModel::schema() {
-  std::vector<std::string> choices{"none"};
-  std::string listed;
-  for (const PowerLawPreset& p : presets()) {
-    choices.emplace_back(p.name);
-    listed += (listed.empty() ? "" : "; ") + std::string(p.name) + " (B = " + format_short(p.B) +
-              " J/kg, b = " + format_short(p.b) + ": " + std::string(p.source) + ")";
-  }
-  sdk::ParameterSchema s;
-  s.choice("preset", choices,
-           "B and b of a published Q*_D = B (R / 1 m)^b, B in SI: " + listed +
-               ". The ba99 rows are the gravity-regime term Q_D = B rho R^b (cgs) of Benz & Asphaug (1999, "
-               "Icarus 142, 5-20), B_SI = 1e-4 B_cgs rho_cgs 100^b. none: give B and b. B or b given "
-               "override the preset's")
-      .def(std::string("none"));
-  s.real("B", sdk::dim::specific_energy,
-         "Q*_D of a 1 m target, in Q*_D = B (R / 1 m)^b; required without a preset, else default: "
-         "the preset's")
-      .positive();
-  s.real("b", sdk::dim::none,
-         "The exponent b of Q*_D = B (R / 1 m)^b; required without a preset, else default: the preset's");
-  s.choice("energy", {"target", "reduced", "interacting"},
-           "The specific impact energy Q compared with Q*_D: target = m v^2 / (2 M), the kinetic "
-           "energy per target mass (Benz & Asphaug's definition); reduced = Q_R = mu v^2 / (2 (M + m)) "
-           "with mu = M m / (M + m) (LS12's), = target x (M / (M + m))^2; interacting = m' v^2 / (2 M) "
-           "with m' = alpha m the impactor mass that intercepts the target (seed B1-B3: l = (R + r)(1 - "
-           "sin theta), alpha = (3 r l^2 - l^3) / (4 r^3) for l < 2 r, else 1), as in the seed author's "
-           "collision_outcome.m; = target x alpha, and the only choice that uses r and the angle")
-      .def(std::string("target"));
-  return s;
-}
+sdk::ParameterSchema PowerLawModel::schema() { return declarations().schema(); }
 
 PowerLawModel::PowerLawModel(const sdk::Parameters& parameters) : PowerLawModel(options_from(parameters)) {}
 
-PowerLawModel::PowerLawModel(const PowerLawOptions& options) : options_(options) {
-  if (!(std::isfinite(options_.B) && options_.B > 0.0))
-    throw sdk::InputError(std::string(kLabel) + ": B must be a finite specific energy > 0 J/kg, got " +
-                          format_short(options_.B));
-  if (!std::isfinite(options_.b))
-    throw sdk::InputError(std::string(kLabel) + ": b must be finite, got " + format_short(options_.b));
-}
+PowerLawModel::PowerLawModel(const PowerLawOptions& options) : options_(options) {}
 
 std::vector<std::string> PowerLawModel::regimes() const { return {"sub-catastrophic", "catastrophic", "dispersed"}; }
 

@@ -4,9 +4,11 @@
 #include <cstddef>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 
+#include "ejecta/sdk/declarations.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/units.hpp"
 
@@ -53,17 +55,54 @@ void check_lengths(std::size_t in, std::size_t out, const char* call) {
     throw sdk::RuntimeError(std::string(kLabel) + ": " + call + "() needs spans of equal length");
 }
 
+// As the scenario gives them: indices and breaks unset mean the preset's.
+struct SegmentedParameters {
+  std::string preset = "none";
+  std::optional<std::vector<double>> indices, breaks;
+  double r_min = 1000.0;
+};
+
+const sdk::Declarations<SegmentedParameters>& declarations() {
+  static const sdk::Declarations<SegmentedParameters> d = [] {
+    using P = SegmentedParameters;
+    sdk::Declarations<P> d;
+    d.choice("preset", &P::preset, {"none", "isd"},
+             "isd: the Iapetus Scaled Distribution of Charnoz et al. (2009), the seed's C1: differential "
+             "indices 2.5, 3.5, 4.5 with breaks at 7.5 km and 100 km; none: give indices (and breaks). "
+             "indices or breaks given override the preset's");
+    d.real_list("indices", &P::indices, sdk::dim::none,
+                "The differential indices q_i of dN/dr ~ r^-q_i, from the smallest radii up, one more "
+                "than the breaks; the cumulative N(r) ~ r^-(q_i - 1) on each segment, continuous at the "
+                "breaks (the seed's C2). Each > 1; the last > 4 (else the total mass diverges); with "
+                "r_min = 0 the first < 4. Default: the preset's")
+        .min(1.0, true)
+        .finite();
+    d.real_list("breaks", &P::breaks, sdk::dim::length,
+                "The radii where the index changes, increasing, all above r_min; default: the preset's "
+                "(none without a preset: a single power law)")
+        .positive()
+        .finite();
+    d.real("r_min", &P::r_min, sdk::dim::length,
+           "The smallest radius: N(r) = 1 below it (C3). 0 is the seed's r_min -> 0 limit, which "
+           "defines the mass distribution only (C9): numbers, samples and <r^3> then refuse")
+        .min(0.0)
+        .finite();
+    return d;
+  }();
+  return d;
+}
+
 SegmentedPowerLawOptions options_from(const sdk::Parameters& p) {
-  const std::string preset = p.string("preset");
+  const SegmentedParameters given = declarations().read(p);
   SegmentedPowerLawOptions o;
-  if (preset == "isd") o = SegmentedPowerLaw::isd();
-  else if (preset != "none") fail("unknown preset '" + preset + "' (known: none, isd)");
-  if (p.has("indices")) o.indices = p.real_list("indices");
-  else if (preset == "none")
+  const bool isd = given.preset == "isd";
+  if (isd) o = SegmentedPowerLaw::isd();
+  if (given.indices) o.indices = *given.indices;
+  else if (!isd)
     fail("no preset chosen and 'indices' missing (give the differential indices q_i of dN/dr ~ r^-q_i, "
          "e.g. indices: [2.5, 3.5, 4.5] with breaks: [7.5 km, 100 km], or choose preset: isd)");
-  if (p.has("breaks")) o.breaks = p.real_list("breaks");
-  o.r_min = p.real("r_min");
+  if (given.breaks) o.breaks = *given.breaks;
+  o.r_min = given.r_min;
   return o;
 }
 
@@ -73,30 +112,7 @@ SegmentedPowerLawOptions SegmentedPowerLaw::isd(double r_min) {
   return {{2.5, 3.5, 4.5}, {7.5e3, 100e3}, r_min};  // C1
 }
 
-sdk::ParameterSchema SegmentedPowerLaw::schema() {
-  sdk::ParameterSchema s;
-  s.choice("preset", {"none", "isd"},
-           "isd: the Iapetus Scaled Distribution of Charnoz et al. (2009), the seed's C1: differential "
-           "indices 2.5, 3.5, 4.5 with breaks at 7.5 km and 100 km; none: give indices (and breaks). "
-           "indices or breaks given override the preset's")
-      .def(std::string("none"));
-  s.real_list("indices", sdk::dim::none,
-              "The differential indices q_i of dN/dr ~ r^-q_i, from the smallest radii up, one more "
-              "than the breaks; the cumulative N(r) ~ r^-(q_i - 1) on each segment, continuous at the "
-              "breaks (the seed's C2). Each > 1; the last > 4 (else the total mass diverges); with "
-              "r_min = 0 the first < 4. Default: the preset's")
-      .min(1.0, true);
-  s.real_list("breaks", sdk::dim::length,
-              "The radii where the index changes, increasing, all above r_min; default: the preset's "
-              "(none without a preset: a single power law)")
-      .positive();
-  s.real("r_min", sdk::dim::length,
-         "The smallest radius: N(r) = 1 below it (C3). 0 is the seed's r_min -> 0 limit, which "
-         "defines the mass distribution only (C9): numbers, samples and <r^3> then refuse")
-      .def(1000.0)
-      .min(0.0);
-  return s;
-}
+sdk::ParameterSchema SegmentedPowerLaw::schema() { return declarations().schema(); }
 
 SegmentedPowerLaw::SegmentedPowerLaw(const sdk::Parameters& parameters) : SegmentedPowerLaw(options_from(parameters)) {}
 
@@ -109,18 +125,10 @@ SegmentedPowerLaw::SegmentedPowerLaw(SegmentedPowerLawOptions options) : options
     fail("indices " + list_text(q) + " and breaks " + list_text(br, 1e-3, " km") +
          ": there must be one more index than breaks, got " + std::to_string(q.size()) + " indices and " +
          std::to_string(br.size()) + " breaks");
-  for (std::size_t i = 0; i < q.size(); ++i)
-    if (!(std::isfinite(q[i]) && q[i] > 1.0))
-      fail("indices: each index must be finite and > 1 (N(r) falls with r), got " + format_short(q[i]) +
-           " at position " + std::to_string(i + 1));
-  for (std::size_t i = 0; i < br.size(); ++i) {
-    if (!(std::isfinite(br[i]) && br[i] > 0.0))
-      fail("breaks: each break must be a finite radius > 0, got " + format_short(br[i]) + " m");
-    if (i > 0 && !(br[i] > br[i - 1]))
-      fail("breaks must increase, got " + list_text(br, 1e-3, " km"));
-  }
-  if (!(std::isfinite(r_min) && r_min >= 0.0))
-    fail("r_min must be a finite radius >= 0, got " + format_short(r_min) + " m");
+  // Each index > 1, each break > 0 and r_min >= 0, all finite, are declared ranges; these checks
+  // relate the values to one another.
+  for (std::size_t i = 1; i < br.size(); ++i)
+    if (!(br[i] > br[i - 1])) fail("breaks must increase, got " + list_text(br, 1e-3, " km"));
   if (!br.empty() && !(r_min < br.front()))
     fail("r_min must be below the first break " + format_short(br.front()) + " m, got " + format_short(r_min) + " m");
   if (!(q.back() > 4.0))

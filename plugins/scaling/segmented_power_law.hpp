@@ -40,11 +40,12 @@ class SegmentedPowerLaw final : public sdk::SizeDistribution {
   // The Iapetus Scaled Distribution (C1): indices 2.5, 3.5, 4.5, breaks 7.5 km and 100 km.
   static SegmentedPowerLawOptions isd(double r_min = 1000.0);
 
-  // From the resolved parameters (preset isd or none; indices and breaks override the preset's).
+  // From the resolved parameters (preset isd or none; indices and breaks override the preset's;
+  // the loader has checked each value's declared range: indices > 1, breaks > 0, r_min >= 0).
   // sdk::InputError naming the parameter for: no indices without a preset, a count of breaks
-  // other than indices - 1, an index <= 1, breaks not increasing or not > 0, r_min < 0 or not
-  // below the first break, a last index <= 4 (the total mass diverges), and r_min = 0 with a
-  // first index >= 4 (the mass in small bodies diverges).
+  // other than indices - 1, breaks not increasing, r_min not below the first break, a last index
+  // <= 4 (the total mass diverges), and r_min = 0 with a first index >= 4 (the mass in small
+  // bodies diverges).
   explicit SegmentedPowerLaw(const sdk::Parameters& parameters);
   explicit SegmentedPowerLaw(SegmentedPowerLawOptions options);
 

@@ -16,13 +16,6 @@ namespace {
 
 constexpr const char* kLabel = "timestep.acceleration";
 
-AccelerationCriterionOptions options_from(const sdk::Parameters& p) {
-  AccelerationCriterionOptions o;
-  o.fraction = p.real("fraction");
-  if (p.has("length")) o.length = p.real("length");
-  return o;
-}
-
 // " (id 42)" when the store carries particle ids, for the error message.
 std::string particle_id(const sdk::ParticleStore& store, std::int64_t i) {
   if (!store.has(sdk::field::id.name)) return {};
@@ -31,32 +24,29 @@ std::string particle_id(const sdk::ParticleStore& store, std::int64_t i) {
 
 }  // namespace
 
-sdk::ParameterSchema AccelerationCriterion::schema() {
-  sdk::ParameterSchema s;
-  s.real("fraction", sdk::dim::none,
-         "Fraction f of the acceleration time sqrt(L / a_max) (seed A2) taken as the step")
-      .def(0.25)
-      .positive()
-      .max(10.0);
-  s.real("length", sdk::dim::length,
-         "Length scale L of A2; when unset, the resolution length of the active physics "
-         "(the gravitational softening or the smoothing length)")
-      .positive();
-  return s;
+const sdk::Declarations<AccelerationCriterionOptions>& AccelerationCriterion::declarations() {
+  static const sdk::Declarations<AccelerationCriterionOptions> d = [] {
+    using O = AccelerationCriterionOptions;
+    sdk::Declarations<O> d;
+    d.real("fraction", &O::fraction, sdk::dim::none,
+           "Fraction f of the acceleration time sqrt(L / a_max) (seed A2) taken as the step")
+        .positive()
+        .max(10.0);
+    d.real("length", &O::length, sdk::dim::length,
+           "Length scale L of A2; when unset, the resolution length of the active physics "
+           "(the gravitational softening or the smoothing length)")
+        .positive()
+        .finite();
+    return d;
+  }();
+  return d;
 }
 
 AccelerationCriterion::AccelerationCriterion(const sdk::Parameters& parameters)
-    : AccelerationCriterion(options_from(parameters)) {}
+    : AccelerationCriterion(declarations().read(parameters)) {}
 
 AccelerationCriterion::AccelerationCriterion(const AccelerationCriterionOptions& options)
-    : options_(options) {
-  if (!(std::isfinite(options_.fraction) && options_.fraction > 0.0 && options_.fraction <= 10.0))
-    throw sdk::InputError(std::string(kLabel) + ": fraction must satisfy 0 < fraction <= 10, got " +
-                          sdk::format_number(options_.fraction));
-  if (options_.length && !(std::isfinite(*options_.length) && *options_.length > 0.0))
-    throw sdk::InputError(std::string(kLabel) + ": length must be a finite length > 0, got " +
-                          sdk::format_number(*options_.length) + " m");
-}
+    : options_(options) {}
 
 void AccelerationCriterion::declare_fields(sdk::ParticleStore& store) {
   // Declared here too, so that the field exists whoever else is active.

@@ -6,6 +6,7 @@
 // and low densities.
 #include <optional>
 
+#include "ejecta/sdk/declarations.hpp"
 #include "ejecta/sdk/parameters.hpp"
 #include "ejecta/sdk/timestep.hpp"
 
@@ -19,7 +20,8 @@ struct AccelerationCriterionOptions {
 class AccelerationCriterion final : public sdk::TimestepCriterion {
  public:
   static constexpr const char* name = "acceleration";
-  static sdk::ParameterSchema schema();
+  static const sdk::Declarations<AccelerationCriterionOptions>& declarations();
+  static sdk::ParameterSchema schema() { return declarations().schema(); }
 
   explicit AccelerationCriterion(const sdk::Parameters& parameters);
   explicit AccelerationCriterion(const AccelerationCriterionOptions& options);

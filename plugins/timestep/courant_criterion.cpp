@@ -17,12 +17,6 @@ namespace {
 
 constexpr const char* kLabel = "timestep.courant";
 
-CourantCriterionOptions options_from(const sdk::Parameters& p) {
-  CourantCriterionOptions o;
-  o.factor = p.real("factor");
-  return o;
-}
-
 // " (id 42)" when the store carries particle ids, for the error message.
 std::string particle_id(const sdk::ParticleStore& store, std::int64_t i) {
   if (!store.has(sdk::field::id.name)) return {};
@@ -36,26 +30,24 @@ bool bad_smoothing_length(double h) { return !(std::isfinite(h) && h > 0.0); }
 
 }  // namespace
 
-sdk::ParameterSchema CourantCriterion::schema() {
-  sdk::ParameterSchema s;
-  s.real("factor", sdk::dim::none,
-         "Courant number C of dt = C min_i h_i / v_sig,i, with v_sig,i the largest pairwise signal "
-         "speed over the neighbours (Monaghan 1997, includes the viscosity); particles with "
-         "v_sig = 0 do not vote")
-      .def(0.3)
-      .positive()
-      .max(1.0);
-  return s;
+const sdk::Declarations<CourantCriterionOptions>& CourantCriterion::declarations() {
+  static const sdk::Declarations<CourantCriterionOptions> d = [] {
+    sdk::Declarations<CourantCriterionOptions> d;
+    d.real("factor", &CourantCriterionOptions::factor, sdk::dim::none,
+           "Courant number C of dt = C min_i h_i / v_sig,i, with v_sig,i the largest pairwise signal "
+           "speed over the neighbours (Monaghan 1997, includes the viscosity); particles with "
+           "v_sig = 0 do not vote")
+        .positive()
+        .max(1.0);
+    return d;
+  }();
+  return d;
 }
 
 CourantCriterion::CourantCriterion(const sdk::Parameters& parameters)
-    : CourantCriterion(options_from(parameters)) {}
+    : CourantCriterion(declarations().read(parameters)) {}
 
-CourantCriterion::CourantCriterion(const CourantCriterionOptions& options) : options_(options) {
-  if (!(std::isfinite(options_.factor) && options_.factor > 0.0 && options_.factor <= 1.0))
-    throw sdk::InputError(std::string(kLabel) + ": factor must satisfy 0 < factor <= 1, got " +
-                          sdk::format_number(options_.factor));
-}
+CourantCriterion::CourantCriterion(const CourantCriterionOptions& options) : options_(options) {}
 
 void CourantCriterion::declare_fields(sdk::ParticleStore& /*store*/) {
   // Nothing: the hydro solver declares smoothing_length and signal_speed (see setup).

@@ -5,6 +5,7 @@
 // the largest pairwise signal speed over the neighbours (Monaghan 1997, J. Comput. Phys. 136,
 // 298), which already carries the artificial viscosity's contribution. Both fields are written
 // by the hydro solver (physics.hydro) in every compute(); this criterion only reads them.
+#include "ejecta/sdk/declarations.hpp"
 #include "ejecta/sdk/parameters.hpp"
 #include "ejecta/sdk/timestep.hpp"
 
@@ -17,7 +18,8 @@ struct CourantCriterionOptions {
 class CourantCriterion final : public sdk::TimestepCriterion {
  public:
   static constexpr const char* name = "courant";
-  static sdk::ParameterSchema schema();
+  static const sdk::Declarations<CourantCriterionOptions>& declarations();
+  static sdk::ParameterSchema schema() { return declarations().schema(); }
 
   explicit CourantCriterion(const sdk::Parameters& parameters);
   explicit CourantCriterion(const CourantCriterionOptions& options);

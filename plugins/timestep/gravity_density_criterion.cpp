@@ -10,28 +10,26 @@
 
 namespace ejecta::plugins::timestep {
 
-sdk::ParameterSchema GravityDensityCriterion::schema() {
-  sdk::ParameterSchema s;
-  s.real("fraction", sdk::dim::none, "dt = fraction * (G rho)^-1/2 (seed A1)").def(0.1).positive().max(10.0);
-  s.choice("density_from", {"scene", "maximum", "mean"},
-           "Which density is rho: the target's mean density at the start (scene; the impact's target, else the "
-           "most massive body), or the largest "
-           "(maximum) or mass-weighted mean (mean) particle density now (needs hydro's density field)")
-      .def(std::string("scene"));
-  s.real("density", sdk::dim::density, "A fixed rho; overrides density_from").positive();
-  s.real("G", sdk::dim::length.pow(3) / sdk::dim::mass / sdk::dim::time.pow(2), "Gravitational constant")
-      .def(sdk::constants::G)
-      .positive();
-  return s;
+const sdk::Declarations<GravityDensityOptions>& GravityDensityCriterion::declarations() {
+  static const sdk::Declarations<GravityDensityOptions> d = [] {
+    using O = GravityDensityOptions;
+    sdk::Declarations<O> d;
+    d.real("fraction", &O::fraction, sdk::dim::none, "dt = fraction * (G rho)^-1/2 (seed A1)").positive().max(10.0);
+    d.choice("density_from", &O::source,
+             {{"scene", DensitySource::scene}, {"maximum", DensitySource::maximum}, {"mean", DensitySource::mean}},
+             "Which density is rho: the target's mean density at the start (scene; the impact's target, else the "
+             "most massive body), or the largest "
+             "(maximum) or mass-weighted mean (mean) particle density now (needs hydro's density field)");
+    d.real("density", &O::density, sdk::dim::density, "A fixed rho; overrides density_from").positive();
+    d.real("G", &O::G, sdk::dim::length.pow(3) / sdk::dim::mass / sdk::dim::time.pow(2), "Gravitational constant")
+        .positive();
+    return d;
+  }();
+  return d;
 }
 
-GravityDensityCriterion::GravityDensityCriterion(const sdk::Parameters& p) {
-  options_.fraction = p.real("fraction");
-  options_.G = p.real("G");
-  const std::string& from = p.string("density_from");
-  options_.source = from == "maximum" ? DensitySource::maximum : from == "mean" ? DensitySource::mean : DensitySource::scene;
-  if (p.has("density")) options_.density = p.real("density");
-}
+GravityDensityCriterion::GravityDensityCriterion(const sdk::Parameters& p)
+    : options_(declarations().read(p)) {}
 
 double GravityDensityCriterion::vote(const sdk::ParticleStore& store, const sdk::TimestepContext& ctx) {
   double rho = 0;

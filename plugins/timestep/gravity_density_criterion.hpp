@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include "ejecta/sdk/constants.hpp"
+#include "ejecta/sdk/declarations.hpp"
 #include "ejecta/sdk/parameters.hpp"
 #include "ejecta/sdk/timestep.hpp"
 
@@ -21,7 +23,7 @@ enum class DensitySource {
 
 struct GravityDensityOptions {
   double fraction = 0.1;
-  double G = 6.67430e-11;
+  double G = sdk::constants::G;
   DensitySource source = DensitySource::scene;
   std::optional<double> density;  // a fixed rho [kg m^-3]; overrides `density_from`
 };
@@ -29,7 +31,8 @@ struct GravityDensityOptions {
 class GravityDensityCriterion final : public sdk::TimestepCriterion {
  public:
   static constexpr const char* name = "gravity-density";
-  static sdk::ParameterSchema schema();
+  static const sdk::Declarations<GravityDensityOptions>& declarations();
+  static sdk::ParameterSchema schema() { return declarations().schema(); }
 
   explicit GravityDensityCriterion(const sdk::Parameters& parameters);
   explicit GravityDensityCriterion(const GravityDensityOptions& options) : options_(options) {}

@@ -13,6 +13,7 @@
 #include "ejecta/sdk/fields.hpp"
 #include "ejecta/sdk/parameters.hpp"
 #include "ejecta/sdk/particles.hpp"
+#include "test_support.hpp"
 
 namespace {
 
@@ -131,11 +132,12 @@ TEST(AccelerationTimestep, NeedsALengthScale) {
   EXPECT_NE(error_of(c, rest, -1.0).find("length_scale = -1 m"), std::string::npos);
 }
 
-TEST(AccelerationTimestep, RejectsBadParametersWhenBuiltDirectly) {
-  EXPECT_THROW(AccelerationCriterion(resolved({{"fraction", 0.0}})), sdk::InputError);
-  EXPECT_THROW(AccelerationCriterion(resolved({{"fraction", 10.5}})), sdk::InputError);
-  EXPECT_NO_THROW(AccelerationCriterion(resolved({{"fraction", 10.0}})));
-  EXPECT_THROW(AccelerationCriterion(resolved({{"length", -3.0}})), sdk::InputError);
+TEST(AccelerationTimestep, TheDeclaredRangesRefuseBadParameters) {
+  // Refused where the parameters are read (the criterion does not check them again).
+  const sdk::ParameterSchema schema = AccelerationCriterion::schema();
+  for (const char* bad : {"{fraction: 0}", "{fraction: 10.5}", "{length: -3}", "{length: .inf}"})
+    EXPECT_NE(ejecta::test::loader_refusal(schema, bad).find("is out of range"), std::string::npos) << bad;
+  EXPECT_EQ(ejecta::test::loader_refusal(schema, "{fraction: 10}"), "");
 }
 
 TEST(AccelerationTimestep, RefusesAStepThatUnderflows) {

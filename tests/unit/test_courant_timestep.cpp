@@ -15,6 +15,7 @@
 #include "ejecta/sdk/fields.hpp"
 #include "ejecta/sdk/parameters.hpp"
 #include "ejecta/sdk/particles.hpp"
+#include "test_support.hpp"
 
 namespace {
 
@@ -192,16 +193,15 @@ TEST(CourantTimestep, RefusesAStepThatUnderflows) {
   EXPECT_NE(vote_error(c, store).find("time step underflows to 0 s"), std::string::npos);
 }
 
-TEST(CourantTimestep, RejectsBadParametersWhenBuiltDirectly) {
-  EXPECT_THROW(CourantCriterion(resolved({{"factor", 0.0}})), sdk::InputError);
-  EXPECT_THROW(CourantCriterion(resolved({{"factor", -0.3}})), sdk::InputError);
-  EXPECT_THROW(CourantCriterion(resolved({{"factor", 1.5}})), sdk::InputError);
-  EXPECT_THROW(CourantCriterion(resolved({{"factor", kNaN}})), sdk::InputError);
-  EXPECT_NO_THROW(CourantCriterion(resolved({{"factor", 1.0}})));
-  try {
-    CourantCriterion(resolved({{"factor", 2.0}}));
-    ADD_FAILURE() << "factor 2 accepted";
-  } catch (const sdk::InputError& e) {
-    EXPECT_STREQ(e.what(), "timestep.courant: factor must satisfy 0 < factor <= 1, got 2");
-  }
+TEST(CourantTimestep, TheDeclaredRangeRefusesBadFactors) {
+  // Refused where the parameters are read (the criterion does not check them again).
+  const sdk::ParameterSchema schema = CourantCriterion::schema();
+  for (const char* bad : {"{factor: 0}", "{factor: -0.3}", "{factor: 1.5}"})
+    EXPECT_NE(ejecta::test::loader_refusal(schema, bad).find("is out of range: expected 0 < factor <= 1"), std::string::npos)
+        << bad;
+  EXPECT_NE(ejecta::test::loader_refusal(schema, "{factor: .nan}").find("NaN is not a valid value"), std::string::npos);
+  EXPECT_EQ(ejecta::test::loader_refusal(schema, "{factor: 1}"), "");
+  EXPECT_NE(ejecta::test::loader_refusal(schema, "{factor: 2}", "test.yaml", "timestep.courant")
+                .find("test.yaml:1:10: error: timestep.courant.factor = 2 is out of range: expected 0 < factor <= 1"),
+            std::string::npos);
 }

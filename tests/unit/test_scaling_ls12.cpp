@@ -364,14 +364,15 @@ TEST(ScalingLs12, BadParametersAreInputErrors) {
   EXPECT_THROW(model("{mu_bar: 0}"), sdk::InputError);
   EXPECT_THROW(model("{eta: 1.5}"), sdk::InputError);
   EXPECT_THROW(model("{preset: collresolve}"), sdk::InputError);
-  Ls12Options o;
-  o.eta = 0.5;
+  // Refused where the parameters are read, naming the key and its range (the model's own
+  // constructor does not check the declared ranges again).
   try {
-    Ls12Model bad(o);
+    model("{eta: 0.5}");
     FAIL() << "eta > 0 accepted";
   } catch (const sdk::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("scaling.ls12"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("eta"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("scaling.ls12.eta = 0.5 is out of range: expected eta < 0, finite"),
+              std::string::npos)
+        << e.what();
   }
 }
 

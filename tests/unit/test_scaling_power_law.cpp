@@ -100,27 +100,15 @@ TEST(ScalingPowerLaw, MovshovitzPresetsInSI) {
 }
 
 // Benz & Asphaug's ice rows could not be checked against their table: they are gone, and asking
-// for them is an unknown preset whose message names the ones there are. Through the scenario
-// resolver (the `choice` check) and through the model's own check (Parameters built directly).
+// for them is an unknown preset whose message names the ones there are: the scenario resolver's
+// `choice` check (the model does not check the declared words again).
 TEST(ScalingPowerLaw, UnverifiedIcePresetsAreUnknown) {
   const char* known[] = {"movshovitz-ice", "movshovitz-basalt", "ba99-basalt-3kms", "ba99-basalt-5kms"};
   for (const char* gone : {"ba99-ice-0.5kms", "ba99-ice-3kms"}) {
     const std::string resolved = error_of(std::string("{preset: ") + gone + "}");
     EXPECT_NE(resolved.find(std::string("'") + gone + "'"), std::string::npos) << resolved;
     for (const char* k : known) EXPECT_NE(resolved.find(k), std::string::npos) << k << ": " << resolved;
-
-    std::string direct = "no error";
-    try {
-      PowerLawModel(sdk::Parameters({{"preset", sdk::ParamValue{std::string(gone)}},
-                                     {"energy", sdk::ParamValue{std::string("target")}}}));
-    } catch (const sdk::InputError& e) {
-      direct = e.what();
-    }
-    EXPECT_NE(direct.find(std::string("scaling.power-law: unknown preset '") + gone + "' (known: none, "),
-              std::string::npos)
-        << direct;
-    for (const char* k : known) EXPECT_NE(direct.find(k), std::string::npos) << k << ": " << direct;
-    EXPECT_EQ(direct.find("ba99-ice"), direct.find(gone)) << direct;  // no other ice row listed
+    EXPECT_EQ(resolved.find("ba99-ice"), resolved.find(gone)) << resolved;  // no other ice row listed
   }
   const std::string none = error_of("{}");
   for (const char* k : known) EXPECT_NE(none.find(k), std::string::npos) << k << ": " << none;
