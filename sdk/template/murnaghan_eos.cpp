@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <ejecta/sdk/error.hpp>
 #include <ejecta/sdk/format.hpp>
@@ -20,67 +21,75 @@ std::string format_real(double v) { return ejecta::sdk::format_number(v); }
 // B = 304.7 MPa and n = 7.15, which is the Murnaghan form with K0 = n B.
 MurnaghanOptions water() {
   MurnaghanOptions o;
+  o.preset = "water";
   o.rho0 = 1000.0;
   o.n = 7.15;
   o.bulk_modulus = 7.15 * 304.7e6;
   return o;
 }
 
-MurnaghanOptions options_from(const ejecta::sdk::Parameters& p) {
-  const std::string preset = p.string("preset");
-  MurnaghanOptions o = preset == "water" ? water() : MurnaghanOptions{};
-  std::string missing;
-  // A constant given in the scenario overrides the preset's; without a preset all are needed.
-  auto take = [&](const char* key, double& field) {
-    if (p.has(key)) field = p.real(key);
-    else if (preset == "none") missing += missing.empty() ? key : std::string(", ") + key;
-  };
-  take("rho0", o.rho0);
-  take("bulk_modulus", o.bulk_modulus);
-  take("n", o.n);
-  o.min_pressure = p.real("min_pressure");
-  if (!missing.empty())
-    throw ejecta::sdk::InputError(std::string(kLabel) + ": no preset chosen and these parameters are missing: " +
-                                  missing + " (give them, or choose `preset: water`)");
-  return o;
+// Every preset, once: its name is a word of `preset`.
+const std::vector<MurnaghanOptions>& presets() {
+  static const std::vector<MurnaghanOptions> table{water()};
+  return table;
 }
 
 }  // namespace
 
-ejecta::sdk::ParameterSchema MurnaghanEos::schema() {
-  namespace dim = ejecta::sdk::dim;
-  ejecta::sdk::ParameterSchema s;
-  s.choice("preset", {"none", "water"},
-           "Material constants: water (Tait's water, Cole 1948: rho0 = 1000 kg/m^3, n = 7.15, "
-           "K0 = 7.15 x 304.7 MPa); none: give rho0, bulk_modulus and n. Any constant given "
-           "overrides the preset's")
-      .def(std::string("none"));
-  s.real("rho0", dim::density, "Reference (zero-pressure) density rho0; default: the preset's").positive();
-  s.real("bulk_modulus", dim::pressure, "Bulk modulus K0 at zero pressure; default: the preset's").positive();
-  s.real("n", dim::none, "Pressure derivative of the bulk modulus, n = dK/dP; default: the preset's").positive();
-  s.real("min_pressure", dim::pressure,
-         "Pressure floor: P = max(P, min_pressure). 0 (the default) carries no tension; a negative "
-         "value allows tension down to it")
-      .def(0.0)
-      .max(0.0);
-  return s;
+// Each key bound to its member: the type comes from the member, the default from the struct.
+const ejecta::sdk::Declarations<MurnaghanOptions>& MurnaghanEos::declarations() {
+  static const ejecta::sdk::Declarations<MurnaghanOptions> d = [] {
+    namespace dim = ejecta::sdk::dim;
+    using O = MurnaghanOptions;
+    std::vector<std::string> words{"none"};
+    for (const auto& p : presets()) words.push_back(p.preset);
+    ejecta::sdk::Declarations<O> d;
+    d.choice("preset", &O::preset, words,
+             "Material constants: water (Tait's water, Cole 1948: rho0 = 1000 kg/m^3, n = 7.15, "
+             "K0 = 7.15 x 304.7 MPa); none: give rho0, bulk_modulus and n. Any constant given "
+             "overrides the preset's");
+    // No default: unset means "the preset's" (the struct's values are only a starting point).
+    d.real("rho0", &O::rho0, dim::density, "Reference (zero-pressure) density rho0; default: the preset's")
+        .no_default()
+        .positive()
+        .finite();
+    d.real("bulk_modulus", &O::bulk_modulus, dim::pressure, "Bulk modulus K0 at zero pressure; default: the preset's")
+        .no_default()
+        .positive()
+        .finite();
+    d.real("n", &O::n, dim::none, "Pressure derivative of the bulk modulus, n = dK/dP; default: the preset's")
+        .no_default()
+        .positive()
+        .finite();
+    d.real("min_pressure", &O::min_pressure, dim::pressure,
+           "Pressure floor: P = max(P, min_pressure). 0 (the default) carries no tension; a negative "
+           "value allows tension down to it")
+        .max(0.0)
+        .finite();
+    // Without a preset every constant is needed: the loader says which is missing, at the material.
+    for (const char* key : {"rho0", "bulk_modulus", "n"}) d.required_with(key, "preset", {"none"});
+    return d;
+  }();
+  return d;
 }
+
+namespace {
+
+// The preset's constants, then every key the scenario gives (read() leaves the others as the
+// preset has them). The loader has checked every range and rule, so nothing is checked again.
+MurnaghanOptions options_from(const ejecta::sdk::Parameters& p) {
+  const auto& d = MurnaghanEos::declarations();
+  MurnaghanOptions base = d.read(p);  // for its `preset`
+  for (const auto& preset : presets())
+    if (preset.preset == base.preset) base = preset;
+  return d.read(p, base);
+}
+
+}  // namespace
 
 MurnaghanEos::MurnaghanEos(const ejecta::sdk::Parameters& parameters) : MurnaghanEos(options_from(parameters)) {}
 
-MurnaghanEos::MurnaghanEos(const MurnaghanOptions& options) : options_(options) {
-  // The scenario loader checks the declared ranges already; a component built directly (a unit
-  // test, another program) gets the same checks here.
-  auto require = [](bool ok, const std::string& what, double value) {
-    if (!ok) throw ejecta::sdk::InputError(std::string(kLabel) + ": " + what + ", got " + format_real(value));
-  };
-  require(std::isfinite(options_.rho0) && options_.rho0 > 0, "rho0 must be a finite density > 0 kg/m^3", options_.rho0);
-  require(std::isfinite(options_.bulk_modulus) && options_.bulk_modulus > 0,
-          "bulk_modulus must be a finite pressure > 0 Pa", options_.bulk_modulus);
-  require(std::isfinite(options_.n) && options_.n > 0, "n must be a finite number > 0", options_.n);
-  require(std::isfinite(options_.min_pressure) && options_.min_pressure <= 0,
-          "min_pressure must be a finite pressure <= 0 Pa", options_.min_pressure);
-}
+MurnaghanEos::MurnaghanEos(const MurnaghanOptions& options) : options_(options) {}
 
 std::string MurnaghanEos::approximations() const {
   return options_.min_pressure == 0.0 ? "cold (P independent of u); no tension (P >= 0)"

@@ -19,12 +19,16 @@
 //     c_s = 0 for n > 1). A NaN or infinite input is an error naming the index and the values.
 #include <string>
 
+#include <ejecta/sdk/declarations.hpp>
 #include <ejecta/sdk/eos.hpp>
 #include <ejecta/sdk/parameters.hpp>
 
 namespace murnaghan {
 
+// The parameters, one member each; the defaults here are the schema's (murnaghan_eos.cpp binds
+// each key to its member).
 struct MurnaghanOptions {
+  std::string preset = "none";   // a named set of rho0, bulk_modulus and n
   double rho0 = 1000.0;          // reference (zero-pressure) density [kg m^-3], > 0
   double bulk_modulus = 2.0e9;   // K0 [Pa], > 0
   double n = 7.0;                // dK/dP, > 0
@@ -34,7 +38,8 @@ struct MurnaghanOptions {
 class MurnaghanEos final : public ejecta::sdk::Eos {
  public:
   static constexpr const char* name = "murnaghan";
-  static ejecta::sdk::ParameterSchema schema();
+  static const ejecta::sdk::Declarations<MurnaghanOptions>& declarations();
+  static ejecta::sdk::ParameterSchema schema() { return declarations().schema(); }
 
   explicit MurnaghanEos(const ejecta::sdk::Parameters& parameters);
   explicit MurnaghanEos(const MurnaghanOptions& options);
