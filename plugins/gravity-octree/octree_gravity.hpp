@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "ejecta/sdk/declarations.hpp"
 #include "ejecta/sdk/gravity.hpp"
 #include "ejecta/sdk/registrar.hpp"
 #include "ejecta/sdk/octree.hpp"
@@ -36,6 +37,7 @@ namespace ejecta::plugins::gravity_octree {
 enum class Criterion { geometric, relative };
 
 struct OctreeOptions {
+  sdk::SofteningOptions softening;
   double theta = 0.5;
   Criterion criterion = Criterion::geometric;
   double alpha = 0.005;
@@ -69,12 +71,14 @@ struct WalkNode {
 class OctreeGravity final : public sdk::Gravity {
  public:
   static constexpr const char* name = "octree";
-  static sdk::ParameterSchema schema();
+  static const sdk::Declarations<OctreeOptions>& declarations();
+  static sdk::ParameterSchema schema() { return declarations().schema(); }
   // The scene check the loader runs (sdk::SceneCheck): a tree needs a softening law with
   // compact support, so Plummer is refused with the remedy.
   static void check_scene(const sdk::Parameters& parameters, const sdk::SceneChoices& scene);
 
   explicit OctreeGravity(const sdk::Parameters& parameters);
+  explicit OctreeGravity(const OctreeOptions& options);
 
   void bind(const sdk::GravityBindings& bindings) override;
   void declare_fields(sdk::ParticleStore& store) override;

@@ -7,6 +7,7 @@
 // by the hydro solver (physics.hydro) in every compute(); this criterion only reads them.
 #include <span>
 
+#include "ejecta/sdk/declarations.hpp"
 #include "ejecta/sdk/parameters.hpp"
 #include "ejecta/sdk/particles.hpp"
 #include "ejecta/sdk/timestep.hpp"
@@ -26,7 +27,8 @@ struct CourantFields {
 class CourantCriterion final : public sdk::TimestepCriterion {
  public:
   static constexpr const char* name = "courant";
-  static sdk::ParameterSchema schema();
+  static const sdk::Declarations<CourantCriterionOptions>& declarations();
+  static sdk::ParameterSchema schema() { return declarations().schema(); }
 
   explicit CourantCriterion(const sdk::Parameters& parameters);
   explicit CourantCriterion(const CourantCriterionOptions& options);

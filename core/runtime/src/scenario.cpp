@@ -310,18 +310,8 @@ void ScenarioReader::body_shape(const YAML::Node& b, const sdk::Parameters& p, c
   body.shape = p.string("shape") == "box" ? sdk::BodyShape::box : sdk::BodyShape::sphere;
   body.radius = p.has("radius") ? p.real("radius") : 0.0;
   if (p.has("size")) body.size = p.vec3("size");
+  // Which of radius and size goes with which shape is a declared rule (scenario_schema.cpp).
   if (!b.IsMap()) return;
-  const bool has_radius = given(b, "radius"), has_size = given(b, "size");
-  if (body.shape == sdk::BodyShape::sphere && !has_radius)
-    c_.error(b, path, "missing required key 'radius' in " + path + " (the radius of a sphere body" +
-                          (has_size ? "; `size` is for `shape: box`" : "") + ")");
-  if (body.shape == sdk::BodyShape::sphere && has_size)
-    c_.error(b["size"], path + ".size", path + ".size: only a box has edge lengths; add `shape: box`, or remove `size`" +
-                                            std::string(has_radius ? "" : " and give `radius`"));
-  if (body.shape == sdk::BodyShape::box && !has_size)
-    c_.error(b, path, "missing required key 'size' in " + path + " (the edge lengths of a box: [1 m, 0.1 m, 0.1 m])");
-  if (body.shape == sdk::BodyShape::box && has_radius)
-    c_.error(b["radius"], path + ".radius", path + ".radius: a box body has `size`, not `radius`");
   if (p.has("size"))
     for (int k = 0; k < 3; ++k)
       if (!(body.size[k] > 0))
@@ -336,20 +326,11 @@ void ScenarioReader::body_profile(const YAML::Node& b, const sdk::Parameters& p,
   if (p.has("profile_exponent")) body.profile_exponent = p.real("profile_exponent");
   if (p.has("scale_radius")) body.scale_radius = p.real("scale_radius");
   if (!b.IsMap()) return;
+  // profile_exponent and scale_radius with their profiles are declared rules (scenario_schema.cpp).
   const std::string profile{profile_name(body.profile)};
-  // A profile name already reported as unknown says nothing about which keys belong.
-  const bool profile_known = !given(b, "profile") || (b["profile"].IsScalar() && b["profile"].Scalar() == profile);
   if (body.shape == sdk::BodyShape::box && body.profile != ProfileKind::uniform)
     c_.error(b["profile"], path + ".profile", path + ".profile: a box body is uniform; `profile: " + profile +
                                                   "` needs a sphere (`shape: sphere` with `radius`)");
-  if (profile_known && given(b, "profile_exponent") && body.profile != ProfileKind::power_law)
-    c_.error(b["profile_exponent"], path + ".profile_exponent",
-             path + ".profile_exponent: only `profile: power-law` has an exponent (this body's profile is " + profile + ")");
-  if (profile_known && given(b, "scale_radius") && body.profile != ProfileKind::plummer)
-    c_.error(b["scale_radius"], path + ".scale_radius",
-             path + ".scale_radius: only `profile: plummer` has a scale radius (this body's profile is " + profile + ")");
-  if (body.profile == ProfileKind::plummer && !given(b, "scale_radius"))
-    c_.error(b, path, "missing required key 'scale_radius' in " + path + " (the Plummer scale radius a of `profile: plummer`)");
   if (body.profile == ProfileKind::power_law && !given(b, "profile_exponent"))
     b_out["profile_exponent"] = format_real(body.profile_exponent);  // resolved.yaml: every default explicit
 }
@@ -388,10 +369,9 @@ void ScenarioReader::body_resolution(const YAML::Node& b, const sdk::Parameters&
   body.nodes_across = p.has("nodes_across") ? p.integer("nodes_across") : 0;
   body.count = p.has("count") ? p.integer("count") : 0;
   if (!b.IsMap()) return;
+  // Both given is a declared rule (at_most_one_of); neither depends on the impact section.
   const bool across = given(b, "nodes_across"), count = given(b, "count");
-  if (across && count)
-    c_.error(b, path, path + ": give exactly one of 'nodes_across' and 'count' (both are set)");
-  else if (!across && !count && body.name != impactor_name_)
+  if (!across && !count && body.name != impactor_name_)
     c_.error(b, path, path + ": give exactly one of 'nodes_across' and 'count' (neither is set" +
                           (impactor_name_.empty() ? std::string{} : "; only the impact's impactor may leave it to the node-mass match") + ")");
 }

@@ -13,10 +13,13 @@
 // warnings); begin/save/restore/value_names; SceneInfo names the target body.
 // 5.0: ParamValue gains std::vector<double> (ParamType::real_list); the kinds "scaling"
 // (OutcomeModel) and "size-distribution" (SizeDistribution).
-// 5.1: typed field declarations (sdk::Field<T>, ParticleStore::get, FieldCache, GravityFields)
-// and Softening::fill from a span of smoothing lengths.
-#define EJECTA_ABI_MAJOR 5
-#define EJECTA_ABI_MINOR 1
+// 6.0: ParameterSchema holds rules between keys (ParamRule) and ParamSpec a finite flag, so the
+// schema a plugin registers has another layout; sdk::Declarations; Softening takes
+// SofteningOptions (softening_declarations() replaces add_softening_parameters); typed field
+// declarations (sdk::Field<T>, ParticleStore::get, FieldCache, GravityFields) and
+// Softening::fill from a span of smoothing lengths; ComponentInfo::check_scene (SceneChoices).
+#define EJECTA_ABI_MAJOR 6
+#define EJECTA_ABI_MINOR 0
 
 #define EJECTA_STR2_(x) #x
 #define EJECTA_STR_(x) EJECTA_STR2_(x)

@@ -1,6 +1,7 @@
 #pragma once
-// HDF5 plumbing shared by the snapshot and checkpoint writers/readers (internal to core/src/io):
-// RAII handles, checked calls, and messages that name the file and the object. Every failure
+// HDF5 plumbing shared by the snapshot and checkpoint writers/readers (the runtime's io/ and
+// the tools' run reader): RAII handles, checked calls, and messages that name the file and the
+// object. Every failure
 // throws sdk::RuntimeError with the caller's message plus HDF5's own innermost one.
 #include <hdf5.h>
 
