@@ -255,13 +255,16 @@ void Simulation::build_initial_conditions(std::vector<SettledBody> settled) {
     scene_.spacing = std::min(scene_.spacing, placements_[b].spacing);
   }
   store_.resize(total);
-  auto x = store_.vec3(field::position.name);
-  auto v = store_.vec3(field::velocity.name);
-  auto m = store_.real(field::mass.name);
-  auto id = store_.integer(field::id.name);
-  auto body_id = store_.integer(field::body.name);
-  const bool has_material = store_.has(field::material.name);
-  const bool has_density = store_.has(field::density.name);
+  auto x = store_.get(field::position);
+  auto v = store_.get(field::velocity);
+  auto m = store_.get(field::mass);
+  auto id = store_.get(field::id);
+  auto body_id = store_.get(field::body);
+  const bool has_material = store_.has(field::material);
+  const bool has_density = store_.has(field::density);
+  const auto material = has_material ? store_.get(field::material) : std::span<std::int64_t>{};
+  const auto internal_energy = has_material ? store_.get(field::internal_energy) : std::span<double>{};
+  const auto density = has_density ? store_.get(field::density) : std::span<double>{};
   std::size_t i = 0;
   for (std::size_t b = 0; b < scenario_.bodies.size(); ++b) {
     const BodySpec& body = scenario_.bodies[b];
@@ -279,13 +282,13 @@ void Simulation::build_initial_conditions(std::vector<SettledBody> settled) {
       id[i] = static_cast<std::int64_t>(i) + 1;  // stable: body order, then placer order
       body_id[i] = static_cast<std::int64_t>(b);
       if (has_material) {
-        store_.integer(field::material.name)[i] = body.material;
-        store_.real(field::internal_energy.name)[i] = body.internal_energy;
+        material[i] = body.material;
+        internal_energy[i] = body.internal_energy;
       }
       // The density the profile gives the node (capped at the cusp, DensityProfile::node_density):
       // continuity density integrates from it, summation density starts its iteration there.
       const double rho = profiled ? profile.node_density(p.norm(), pos.size()) : body.density;
-      if (has_density) store_.real(field::density.name)[i] = rho;
+      if (has_density) density[i] = rho;
       if (profiled) {
         local_lo = std::min(local_lo, std::cbrt(node_mass / rho));
         local_hi = std::max(local_hi, std::cbrt(node_mass / rho));
@@ -312,9 +315,9 @@ void Simulation::build_initial_conditions(std::vector<SettledBody> settled) {
 // The Sedov-Taylor point explosion: blast_energy shared by mass among the body's nodes within
 // blast_radius of its centre (or given to the node nearest the centre), as internal energy.
 void Simulation::deposit_blast(const BodySpec& body, std::size_t first, std::size_t end) {
-  auto x = store_.vec3(field::position.name);
-  auto m = store_.real(field::mass.name);
-  auto u = store_.real(field::internal_energy.name);
+  auto x = store_.get(field::position);
+  auto m = store_.get(field::mass);
+  auto u = store_.get(field::internal_energy);
   const sdk::Domain& dom = scenario_.domain;
   auto dist2 = [&](std::size_t i) {
     double dx = x.x[i] - body.position.x(), dy = x.y[i] - body.position.y(), dz = x.z[i] - body.position.z();
@@ -355,7 +358,7 @@ void Simulation::setup_components() {
 }
 
 void Simulation::compute_rates(const sdk::StepInfo& step) {
-  auto a = store_.vec3(field::acceleration.name);
+  const sdk::Vec3Span a = rate_fields_.get(store_).acceleration;
   std::fill_n(a.x, a.n, 0.0);
   std::fill_n(a.y, a.n, 0.0);
   std::fill_n(a.z, a.n, 0.0);
@@ -371,13 +374,11 @@ void Simulation::compute_rates(const sdk::StepInfo& step) {
 
 Totals Simulation::totals() const {
   Totals t;
-  const auto x = store_.vec3(field::position.name);
-  const auto v = store_.vec3(field::velocity.name);
-  const auto m = store_.real(field::mass.name);
-  const bool has_u = store_.has(field::internal_energy.name);
-  const bool has_phi = store_.has(field::potential.name);
-  const double* u = has_u ? store_.real(field::internal_energy.name).data() : nullptr;
-  const double* phi = has_phi ? store_.real(field::potential.name).data() : nullptr;
+  const TotalsFields& f = totals_fields_.get(store_);
+  const sdk::ConstVec3Span x = f.position, v = f.velocity;
+  const std::span<const double> m = f.mass;
+  const double* u = f.internal_energy.empty() ? nullptr : f.internal_energy.data();
+  const double* phi = f.potential.empty() ? nullptr : f.potential.data();
   for (std::size_t i = 0; i < store_.size(); ++i) {
     const double vx = v.x[i], vy = v.y[i], vz = v.z[i];
     t.e_kin += 0.5 * m[i] * (vx * vx + vy * vy + vz * vz);

@@ -116,6 +116,24 @@ class Simulation {
   double impact_node_mass_ratio_ = 0.0;
   std::vector<UsedComponent> used_;
   std::map<std::string, double> timings_;
+  // The fields compute_rates() and totals() read every step, resolved once per layout.
+  struct RateFields {
+    sdk::Vec3Span acceleration;
+    void bind(sdk::ParticleStore& s) { acceleration = s.get(sdk::field::acceleration); }
+  };
+  struct TotalsFields {
+    sdk::ConstVec3Span position, velocity;
+    std::span<const double> mass, internal_energy, potential;  // empty where not declared
+    void bind(const sdk::ParticleStore& s) {
+      position = s.get(sdk::field::position);
+      velocity = s.get(sdk::field::velocity);
+      mass = s.get(sdk::field::mass);
+      if (s.has(sdk::field::internal_energy)) internal_energy = s.get(sdk::field::internal_energy);
+      if (s.has(sdk::field::potential)) potential = s.get(sdk::field::potential);
+    }
+  };
+  sdk::FieldCache<RateFields> rate_fields_;
+  mutable sdk::FieldCache<TotalsFields> totals_fields_;
 };
 
 // Measures a phase into Simulation::timings().
