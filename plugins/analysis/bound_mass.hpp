@@ -17,7 +17,6 @@ class BoundMass final : public sdk::Analysis {
  public:
   static constexpr const char* name = "bound-mass";
   static const sdk::Declarations<BoundOptions>& declarations();
-  static sdk::ParameterSchema schema() { return declarations().schema(); }
   explicit BoundMass(const sdk::Parameters& p);
 
   void declare_fields(sdk::ParticleStore& store) override;

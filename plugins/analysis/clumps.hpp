@@ -31,7 +31,6 @@ class Clumps final : public sdk::Analysis {
  public:
   static constexpr const char* name = "clumps";
   static const sdk::Declarations<ClumpsOptions>& declarations();
-  static sdk::ParameterSchema schema() { return declarations().schema(); }
   explicit Clumps(const sdk::Parameters& p);
 
   void declare_fields(sdk::ParticleStore& store) override;

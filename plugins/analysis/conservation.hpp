@@ -33,7 +33,6 @@ class Conservation final : public sdk::Analysis {
  public:
   static constexpr const char* name = "conservation";
   static const sdk::Declarations<ConservationOptions>& declarations();
-  static sdk::ParameterSchema schema() { return declarations().schema(); }
   explicit Conservation(const sdk::Parameters& p) : warn_above_(declarations().read(p).warn_above) {}
 
   void begin(const sdk::ParticleStore& store, const sdk::AnalysisContext& context) override;

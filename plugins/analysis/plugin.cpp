@@ -5,6 +5,7 @@
 #include "bound_mass.hpp"
 #include "clumps.hpp"
 #include "conservation.hpp"
+#include "ejecta/sdk/declarations.hpp"
 #include "ejecta/sdk/plugin.hpp"
 #include "radial_profile.hpp"
 
@@ -12,7 +13,7 @@ namespace {
 
 template <class P>
 void add(ejecta::sdk::Registrar& registrar, const char* doc) {
-  registrar.add<ejecta::sdk::Analysis>(P::name, "1.0.0", doc, P::schema(),
+  registrar.add<ejecta::sdk::Analysis>(P::name, "1.0.0", doc, ejecta::sdk::schema_of<P>(),
                                        [](const ejecta::sdk::Parameters& p) { return std::make_unique<P>(p); });
 }
 

@@ -26,7 +26,6 @@ class RadialProfile final : public sdk::Analysis {
  public:
   static constexpr const char* name = "radial-profile";
   static const sdk::Declarations<RadialProfileOptions>& declarations();
-  static sdk::ParameterSchema schema() { return declarations().schema(); }
   explicit RadialProfile(const sdk::Parameters& p);
 
   sdk::AnalysisResult analyse(sdk::ParticleStore& store, const sdk::AnalysisContext& context) override;

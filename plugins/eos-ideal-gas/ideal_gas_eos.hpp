@@ -25,7 +25,6 @@ class IdealGasEos final : public sdk::Eos {
  public:
   static constexpr const char* name = "ideal-gas";
   static const sdk::Declarations<IdealGasOptions>& declarations();
-  static sdk::ParameterSchema schema() { return declarations().schema(); }
 
   explicit IdealGasEos(const sdk::Parameters& parameters);
   explicit IdealGasEos(const IdealGasOptions& options);

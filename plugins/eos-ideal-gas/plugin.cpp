@@ -11,7 +11,7 @@ void register_all(ejecta::sdk::Registrar& registrar) {
   registrar.add<ejecta::sdk::Eos>(
       IdealGasEos::name, "1.0.0",
       "Ideal gas, P = (gamma - 1) rho u, c_s = sqrt(gamma (gamma - 1) u): for verification problems",
-      IdealGasEos::schema(),
+      IdealGasEos::declarations().schema(),
       [](const ejecta::sdk::Parameters& p) { return std::make_unique<IdealGasEos>(p); });
 }
 

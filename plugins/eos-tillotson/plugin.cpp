@@ -12,7 +12,7 @@ void register_all(ejecta::sdk::Registrar& registrar) {
       TillotsonEos::name, "1.0.0",
       "Tillotson EOS (Melosh 1989 form): compressed, expanded and hybrid regimes; presets ice "
       "and basalt from Benz & Asphaug 1999 Table II",
-      TillotsonEos::schema(),
+      TillotsonEos::declarations().schema(),
       [](const ejecta::sdk::Parameters& p) { return std::make_unique<TillotsonEos>(p); });
 }
 

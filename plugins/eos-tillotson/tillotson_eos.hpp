@@ -117,7 +117,6 @@ class TillotsonEos final : public sdk::Eos {
  public:
   static constexpr const char* name = "tillotson";
   static const sdk::Declarations<TillotsonOptions>& declarations();
-  static sdk::ParameterSchema schema() { return declarations().schema(); }
   // ice, basalt, pure-ice-spheral, basalt-spheral, ice-melosh (in that order), and by name:
   // nullopt for an unknown name and for "none".
   static std::span<const TillotsonPreset> presets();

@@ -72,7 +72,6 @@ class OctreeGravity final : public sdk::Gravity {
  public:
   static constexpr const char* name = "octree";
   static const sdk::Declarations<OctreeOptions>& declarations();
-  static sdk::ParameterSchema schema() { return declarations().schema(); }
   // The scene check the loader runs (sdk::SceneCheck): a tree needs a softening law with
   // compact support, so Plummer is refused with the remedy.
   static void check_scene(const sdk::Parameters& parameters, const sdk::SceneChoices& scene);

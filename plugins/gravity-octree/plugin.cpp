@@ -12,7 +12,7 @@ void register_all(ejecta::sdk::Registrar& registrar) {
       OctreeGravity::name, "1.0.0",
       "Barnes-Hut tree, O(N log N): monopole + quadrupole nodes, opening angle theta (or a relative "
       "criterion), grouped walks, kernel softening",
-      OctreeGravity::schema(), [](const ejecta::sdk::Parameters& p) {
+      OctreeGravity::declarations().schema(), [](const ejecta::sdk::Parameters& p) {
         return std::make_unique<OctreeGravity>(p);
       },
       &OctreeGravity::check_scene);

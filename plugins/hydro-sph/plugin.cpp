@@ -12,7 +12,7 @@ void register_all(ejecta::sdk::Registrar& registrar) {
       SphHydro::name, "1.0.0",
       "Smoothed particle hydrodynamics: continuity or summation density, symmetric momentum and energy equations, "
       "Monaghan viscosity with optional Balsara switch, XSPH, h tied to density within [h_min, h_max] (seed A4)",
-      SphHydro::schema(), [](const ejecta::sdk::Parameters& p) { return std::make_unique<SphHydro>(p); });
+      SphHydro::declarations().schema(), [](const ejecta::sdk::Parameters& p) { return std::make_unique<SphHydro>(p); });
 }
 
 }  // namespace

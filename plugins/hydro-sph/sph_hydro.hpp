@@ -46,7 +46,6 @@ class SphHydro final : public sdk::Hydro {
  public:
   static constexpr const char* name = "sph";
   static const sdk::Declarations<SphOptions>& declarations();
-  static sdk::ParameterSchema schema() { return declarations().schema(); }
 
   explicit SphHydro(const sdk::Parameters& parameters);
   explicit SphHydro(const SphOptions& options);

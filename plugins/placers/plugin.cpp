@@ -2,6 +2,7 @@
 // placer.shells and placer.random (the seed's four methods, section A).
 #include <memory>
 
+#include "ejecta/sdk/declarations.hpp"
 #include "ejecta/sdk/plugin.hpp"
 #include "grid_placer.hpp"
 #include "hcp_placer.hpp"
@@ -12,7 +13,7 @@ namespace {
 
 template <class P>
 void add(ejecta::sdk::Registrar& registrar, const char* doc) {
-  registrar.add<ejecta::sdk::Placer>(P::name, "1.0.0", doc, P::schema(),
+  registrar.add<ejecta::sdk::Placer>(P::name, "1.0.0", doc, ejecta::sdk::schema_of<P>(),
                                      [](const ejecta::sdk::Parameters& p) { return std::make_unique<P>(p); });
 }
 

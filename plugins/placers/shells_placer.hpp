@@ -16,7 +16,6 @@ class ShellsPlacer final : public sdk::Placer {
  public:
   static constexpr const char* name = "shells";
   static const sdk::Declarations<ShellsOptions>& declarations();
-  static sdk::ParameterSchema schema() { return declarations().schema(); }
 
   ShellsPlacer() = default;
   explicit ShellsPlacer(const sdk::Parameters& parameters);

@@ -28,7 +28,6 @@ class AccelerationCriterion final : public sdk::TimestepCriterion {
  public:
   static constexpr const char* name = "acceleration";
   static const sdk::Declarations<AccelerationCriterionOptions>& declarations();
-  static sdk::ParameterSchema schema() { return declarations().schema(); }
 
   explicit AccelerationCriterion(const sdk::Parameters& parameters);
   explicit AccelerationCriterion(const AccelerationCriterionOptions& options);

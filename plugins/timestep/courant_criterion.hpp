@@ -28,7 +28,6 @@ class CourantCriterion final : public sdk::TimestepCriterion {
  public:
   static constexpr const char* name = "courant";
   static const sdk::Declarations<CourantCriterionOptions>& declarations();
-  static sdk::ParameterSchema schema() { return declarations().schema(); }
 
   explicit CourantCriterion(const sdk::Parameters& parameters);
   explicit CourantCriterion(const CourantCriterionOptions& options);

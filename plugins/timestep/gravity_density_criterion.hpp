@@ -41,7 +41,6 @@ class GravityDensityCriterion final : public sdk::TimestepCriterion {
  public:
   static constexpr const char* name = "gravity-density";
   static const sdk::Declarations<GravityDensityOptions>& declarations();
-  static sdk::ParameterSchema schema() { return declarations().schema(); }
 
   explicit GravityDensityCriterion(const sdk::Parameters& parameters);
   explicit GravityDensityCriterion(const GravityDensityOptions& options) : options_(options) {}

@@ -13,18 +13,18 @@ void register_all(ejecta::sdk::Registrar& registrar) {
   using ejecta::plugins::timestep::AccelerationCriterion;
   registrar.add<ejecta::sdk::TimestepCriterion>(
       AccelerationCriterion::name, "1.0.0",
-      "Acceleration step f * sqrt(L / a_max) (seed A2)", AccelerationCriterion::schema(),
+      "Acceleration step f * sqrt(L / a_max) (seed A2)", AccelerationCriterion::declarations().schema(),
       [](const ejecta::sdk::Parameters& p) { return std::make_unique<AccelerationCriterion>(p); });
   using ejecta::plugins::timestep::GravityDensityCriterion;
   registrar.add<ejecta::sdk::TimestepCriterion>(
       GravityDensityCriterion::name, "1.0.0", "Gravity step f * (G rho)^-1/2 (seed A1)",
-      GravityDensityCriterion::schema(),
+      GravityDensityCriterion::declarations().schema(),
       [](const ejecta::sdk::Parameters& p) { return std::make_unique<GravityDensityCriterion>(p); });
   using ejecta::plugins::timestep::CourantCriterion;
   registrar.add<ejecta::sdk::TimestepCriterion>(
       CourantCriterion::name, "1.0.0",
       "Courant step C * min h / v_sig (SPH signal speed, Monaghan 1997; needs physics.hydro)",
-      CourantCriterion::schema(),
+      CourantCriterion::declarations().schema(),
       [](const ejecta::sdk::Parameters& p) { return std::make_unique<CourantCriterion>(p); });
 }
 

@@ -31,7 +31,7 @@ constexpr double kEps = 0.1 * 2.0 * kRadius / 58.0;  // 1/10 of the spacing of 2
 template <class Solver>
 sdk::Parameters parameters(const std::vector<std::pair<std::string, sdk::ParamValue>>& o) {
   sdk::Parameters p;
-  for (const auto& spec : Solver::schema().specs()) p.set(spec.name, spec.default_value);
+  for (const auto& spec : sdk::schema_of<Solver>().specs()) p.set(spec.name, spec.default_value);
   p.set("softening", kEps);
   for (const auto& [k, v] : o) p.set(k, v);
   return p;

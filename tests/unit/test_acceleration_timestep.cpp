@@ -24,7 +24,7 @@ using Eigen::Vector3d;
 
 sdk::Parameters resolved(const std::vector<std::pair<std::string, sdk::ParamValue>>& overrides = {}) {
   sdk::Parameters p;
-  const sdk::ParameterSchema schema = AccelerationCriterion::schema();  // outlives the loop
+  const sdk::ParameterSchema schema = AccelerationCriterion::declarations().schema();  // outlives the loop
   for (const auto& spec : schema.specs()) p.set(spec.name, spec.default_value);
   for (const auto& [name, value] : overrides) p.set(name, value);
   return p;
@@ -55,7 +55,7 @@ std::string error_of(AccelerationCriterion& c, const sdk::ParticleStore& s, doub
 }  // namespace
 
 TEST(AccelerationTimestep, SchemaDefaults) {
-  const sdk::ParameterSchema s = AccelerationCriterion::schema();
+  const sdk::ParameterSchema s = AccelerationCriterion::declarations().schema();
   ASSERT_NE(s.find("fraction"), nullptr);
   EXPECT_EQ(std::get<double>(s.find("fraction")->default_value), 0.25);
   EXPECT_EQ(s.find("fraction")->max_value, 10.0);
@@ -135,7 +135,7 @@ TEST(AccelerationTimestep, NeedsALengthScale) {
 
 TEST(AccelerationTimestep, TheDeclaredRangesRefuseBadParameters) {
   // Refused where the parameters are read (the criterion does not check them again).
-  const sdk::ParameterSchema schema = AccelerationCriterion::schema();
+  const sdk::ParameterSchema schema = AccelerationCriterion::declarations().schema();
   for (const char* bad : {"{fraction: 0}", "{fraction: 10.5}", "{length: -3}", "{length: .inf}"})
     EXPECT_NE(ejecta::test::loader_refusal(schema, bad).find("is out of range"), std::string::npos) << bad;
   EXPECT_EQ(ejecta::test::loader_refusal(schema, "{fraction: 10}"), "");

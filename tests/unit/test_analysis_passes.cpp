@@ -167,7 +167,7 @@ TEST(BoundMass, CountsABoundClusterAndNotTheParticlesOnEscapeOrbits) {
   auto store = make_store(c.particles);
   const double total = c.mass + 30 * test_mass;
 
-  an::BoundMass pass(params_of(an::BoundMass::schema(), {}));
+  an::BoundMass pass(params_of(an::BoundMass::declarations().schema(), {}));
   pass.declare_fields(store);
   const auto r0 = pass.analyse(store, context_with_target(c.mass));
   EXPECT_NEAR(value(r0, "bound_mass"), c.mass + 10 * test_mass, 1e-9 * c.mass);
@@ -185,7 +185,7 @@ TEST(BoundMass, FindsTheClusterAtHighBulkSpeedInTheFrameOfTheLowestPotential) {
   const double v_esc = std::sqrt(2 * G * at_rest.mass / at_rest.radius);
   const Cluster moving = cold_cluster({100 * v_esc, -30 * v_esc, 5 * v_esc});
   auto store = make_store(moving.particles);
-  an::BoundMass pass(params_of(an::BoundMass::schema(), {}));
+  an::BoundMass pass(params_of(an::BoundMass::declarations().schema(), {}));
   pass.declare_fields(store);
   const auto r = pass.analyse(store, context_with_target(moving.mass));
   EXPECT_NEAR(value(r, "bound_fraction"), 1.0, 1e-12) << "every particle is bound in the cluster's frame";
@@ -208,13 +208,13 @@ TEST(BoundMass, IteratedVariantDropsWhatOnlyEscapingMassHeldBack) {
   for (const auto& p : spiral(50, r * 1.001)) c.particles.push_back({p, v_marginal * p.normalized(), light});
   auto store = make_store(c.particles);
 
-  an::BoundMass seed(params_of(an::BoundMass::schema(), {}));
+  an::BoundMass seed(params_of(an::BoundMass::declarations().schema(), {}));
   seed.declare_fields(store);
   const auto rs = seed.analyse(store, context_with_target(c.mass));
   EXPECT_NEAR(value(rs, "bound_mass"), c.mass + 50 * light, 1e-9 * c.mass)
       << "the seed's method counts the marginal shell: the fast shell deepens the well";
 
-  an::BoundMass iterated(params_of(an::BoundMass::schema(), {{"method", std::string("iterated")}}));
+  an::BoundMass iterated(params_of(an::BoundMass::declarations().schema(), {{"method", std::string("iterated")}}));
   const auto ri = iterated.analyse(store, context_with_target(c.mass));
   EXPECT_NEAR(value(ri, "bound_mass"), c.mass, 1e-9 * c.mass) << "without the escaping shell the marginal one is unbound";
   EXPECT_EQ(value(ri, "iterations"), 2.0) << "one recomputation drops the marginal shell, one confirms";
@@ -231,7 +231,7 @@ TEST(BoundMass, TargetFractionCountsOnlyTheTargetsOwnBoundMass) {
     if (i % 2 == 0) target += c.particles[i].m;
   }
   auto store = make_store(c.particles);
-  an::BoundMass pass(params_of(an::BoundMass::schema(), {}));
+  an::BoundMass pass(params_of(an::BoundMass::declarations().schema(), {}));
   pass.declare_fields(store);
   const auto r = pass.analyse(store, context_with_target(target, 0));
   EXPECT_NEAR(value(r, "bound_fraction_of_target"), c.mass / target, 1e-12);
@@ -255,7 +255,7 @@ TEST(Clumps, SeparatesClustersAndRanksThemByMass) {
     const auto a = lattice_sphere(4.2e3, d).size(), b = lattice_sphere(3.2e3, d).size(), c = lattice_sphere(2.2e3, d).size();
     ball_mass = {1.0 * a, 2.0 * b, 1.0 * c};
   }
-  an::Clumps pass(params_of(an::Clumps::schema(), {{"linking_length", 1.5 * d}}));
+  an::Clumps pass(params_of(an::Clumps::declarations().schema(), {{"linking_length", 1.5 * d}}));
   pass.declare_fields(store);
   const auto r = pass.analyse(store, {});
   EXPECT_EQ(value(r, "clumps"), 8.0);
@@ -275,7 +275,7 @@ TEST(Clumps, SeparatesClustersAndRanksThemByMass) {
   for (std::size_t i = 0; i < in_balls; ++i) ASSERT_LT(ids[i], 3);
   for (std::size_t i = in_balls; i < ps.size(); ++i) EXPECT_GE(ids[i], 3);
 
-  an::Clumps big_only(params_of(an::Clumps::schema(), {{"linking_length", 1.5 * d}, {"min_members", std::int64_t{2}}}));
+  an::Clumps big_only(params_of(an::Clumps::declarations().schema(), {{"linking_length", 1.5 * d}, {"min_members", std::int64_t{2}}}));
   const auto r2 = big_only.analyse(store, {});
   EXPECT_EQ(value(r2, "clumps"), 3.0);
   for (std::size_t i = in_balls; i < ps.size(); ++i) EXPECT_EQ(ids[i], -1) << "debris below min_members";
@@ -289,7 +289,7 @@ TEST(Clumps, AChainOfLinksJoinsTwoClustersAndAGapSplitsThem) {
   auto chain = ps;
   for (double xk = 3.0e3; xk < 27.5e3; xk += 1.2e3) chain.push_back({{xk, 0.5e3, 0.5e3}, Vector3d::Zero(), 1.0});
   auto joined = make_store(chain);
-  an::Clumps pass(params_of(an::Clumps::schema(), {{"linking_length", 1.5 * d}}));
+  an::Clumps pass(params_of(an::Clumps::declarations().schema(), {{"linking_length", 1.5 * d}}));
   pass.declare_fields(joined);
   EXPECT_EQ(value(pass.analyse(joined, {}), "clumps"), 1.0);
 
@@ -304,7 +304,7 @@ TEST(Clumps, DefaultLinkingLengthIsAFactorOfTheSceneSpacing) {
   std::vector<Particle> ps{{{0, 0, 0}, Vector3d::Zero(), 1.0}, {{1.4, 0, 0}, Vector3d::Zero(), 1.0},
                            {{3.0, 0, 0}, Vector3d::Zero(), 1.0}};
   auto store = make_store(ps);
-  an::Clumps pass(params_of(an::Clumps::schema(), {}));  // linking_factor 1.5
+  an::Clumps pass(params_of(an::Clumps::declarations().schema(), {}));  // linking_factor 1.5
   pass.declare_fields(store);
   sdk::AnalysisContext c;
   c.scene.spacing = 1.0;
@@ -318,7 +318,7 @@ TEST(Clumps, DefaultLinkingLengthIsAFactorOfTheSceneSpacing) {
 TEST(Conservation, MeasuresDriftsSinceTheStartAndWarnsAboveTheThreshold) {
   std::vector<Particle> ps{{{1, 0, 0}, {0, 2, 0}, 3.0}, {{-1, 0, 0}, {0, -2, 0}, 3.0}};
   auto store = make_store(ps);
-  an::Conservation pass(params_of(an::Conservation::schema(), {{"warn_above", 1e-3}}));
+  an::Conservation pass(params_of(an::Conservation::declarations().schema(), {{"warn_above", 1e-3}}));
   pass.begin(store, {});
   auto r = pass.analyse(store, {});
   EXPECT_EQ(value(r, "energy_drift"), 0.0);
@@ -337,7 +337,7 @@ TEST(Conservation, MeasuresDriftsSinceTheStartAndWarnsAboveTheThreshold) {
   EXPECT_EQ(r.warnings.size(), 3u);
 
   // The reference survives a checkpoint.
-  an::Conservation resumed(params_of(an::Conservation::schema(), {{"warn_above", 1e-3}}));
+  an::Conservation resumed(params_of(an::Conservation::declarations().schema(), {{"warn_above", 1e-3}}));
   resumed.restore(pass.save());
   EXPECT_NEAR(value(resumed.analyse(store, {}), "energy_drift"), (k1 - 12.0) / 12.0, 1e-15);
 }
@@ -348,7 +348,7 @@ TEST(RadialProfilePass, UniformSphereHasFlatDensityAndTheHalfMassRadiusOfOne) {
   const double m = rho * d * d * d;
   for (const auto& x : lattice_sphere(radius, d)) ps.push_back({x, Vector3d::Zero(), m});
   auto store = make_store(ps);
-  an::RadialProfile pass(params_of(an::RadialProfile::schema(), {{"bins", std::int64_t{10}}, {"max_radius", radius}}));
+  an::RadialProfile pass(params_of(an::RadialProfile::declarations().schema(), {{"bins", std::int64_t{10}}, {"max_radius", radius}}));
   const auto r = pass.analyse(store, {});
   EXPECT_NEAR(value(r, "half_mass_radius"), radius * std::cbrt(0.5), 0.02 * radius);
   ASSERT_EQ(r.tables.size(), 1u);

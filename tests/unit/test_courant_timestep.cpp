@@ -27,7 +27,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 sdk::Parameters resolved(const std::vector<std::pair<std::string, sdk::ParamValue>>& overrides = {}) {
   sdk::Parameters p;
-  const sdk::ParameterSchema schema = CourantCriterion::schema();  // outlives the loop
+  const sdk::ParameterSchema schema = CourantCriterion::declarations().schema();  // outlives the loop
   for (const auto& spec : schema.specs()) p.set(spec.name, spec.default_value);
   for (const auto& [name, value] : overrides) p.set(name, value);
   return p;
@@ -69,7 +69,7 @@ std::string vote_error(CourantCriterion& c, const sdk::ParticleStore& s) {
 }  // namespace
 
 TEST(CourantTimestep, SchemaDefaults) {
-  const sdk::ParameterSchema s = CourantCriterion::schema();
+  const sdk::ParameterSchema s = CourantCriterion::declarations().schema();
   ASSERT_NE(s.find("factor"), nullptr);
   EXPECT_EQ(std::get<double>(s.find("factor")->default_value), 0.3);
   EXPECT_EQ(s.find("factor")->max_value, 1.0);
@@ -195,7 +195,7 @@ TEST(CourantTimestep, RefusesAStepThatUnderflows) {
 
 TEST(CourantTimestep, TheDeclaredRangeRefusesBadFactors) {
   // Refused where the parameters are read (the criterion does not check them again).
-  const sdk::ParameterSchema schema = CourantCriterion::schema();
+  const sdk::ParameterSchema schema = CourantCriterion::declarations().schema();
   for (const char* bad : {"{factor: 0}", "{factor: -0.3}", "{factor: 1.5}"})
     EXPECT_NE(ejecta::test::loader_refusal(schema, bad).find("is out of range: expected 0 < factor <= 1"), std::string::npos)
         << bad;

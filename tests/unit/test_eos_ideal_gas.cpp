@@ -21,7 +21,7 @@ using ejecta::plugins::eos_ideal_gas::IdealGasEos;
 
 sdk::Parameters resolved(const std::vector<std::pair<std::string, sdk::ParamValue>>& overrides = {}) {
   sdk::Parameters p;
-  const sdk::ParameterSchema schema = IdealGasEos::schema();
+  const sdk::ParameterSchema schema = IdealGasEos::declarations().schema();
   for (const auto& spec : schema.specs()) p.set(spec.name, spec.default_value);
   for (const auto& [name, value] : overrides) p.set(name, value);
   return p;
@@ -94,7 +94,7 @@ TEST(IdealGas, NonFiniteInputIsAnErrorNamingTheIndexAndValue) {
 
 TEST(IdealGas, GammaMustExceedOne) {
   // Refused where the parameters are read (the EOS does not check them again).
-  const sdk::ParameterSchema s = IdealGasEos::schema();
+  const sdk::ParameterSchema s = IdealGasEos::declarations().schema();
   for (const char* g : {"1", "0.5", ".inf"})
     EXPECT_NE(ejecta::test::loader_refusal(s, std::string("{gamma: ") + g + "}")
                   .find("p.gamma = " + std::string(g) + " is out of range: expected gamma > 1, finite"),

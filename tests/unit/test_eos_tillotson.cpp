@@ -33,7 +33,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // defaults filled in, then the overrides.
 sdk::Parameters resolved(const std::vector<std::pair<std::string, sdk::ParamValue>>& overrides = {}) {
   sdk::Parameters p;
-  const sdk::ParameterSchema schema = TillotsonEos::schema();
+  const sdk::ParameterSchema schema = TillotsonEos::declarations().schema();
   for (const auto& spec : schema.specs()) p.set(spec.name, spec.default_value);
   for (const auto& [name, value] : overrides) p.set(name, value);
   return p;
@@ -206,7 +206,7 @@ TEST(Tillotson, CrossChecksOfTheConstantsAreRefusedWithTheValues) {
   EXPECT_EQ(input_error(resolved({{"preset", std::string("ice")}, {"ramp_eta_low", 0.95}})),
             "eos.tillotson: ramp_eta_low must be below ramp_eta_high = 0.925, got 0.95");
   // A single value out of its declared range is refused where the parameters are read.
-  const sdk::ParameterSchema s = TillotsonEos::schema();
+  const sdk::ParameterSchema s = TillotsonEos::declarations().schema();
   EXPECT_NE(ejecta::test::loader_refusal(s, "{preset: ice, pressure_floor: 1e5}")
                 .find("p.pressure_floor = 1e5 is out of range: expected pressure_floor <= 0"),
             std::string::npos);
@@ -217,7 +217,7 @@ TEST(Tillotson, CrossChecksOfTheConstantsAreRefusedWithTheValues) {
 }
 
 TEST(Tillotson, RampAndCutKeysOnlyWithTheirOption) {
-  const sdk::ParameterSchema s = TillotsonEos::schema();
+  const sdk::ParameterSchema s = TillotsonEos::declarations().schema();
   EXPECT_NE(ejecta::test::loader_refusal(s, "{preset: ice, cold_eta_cut: 0.8}", "m.yaml", "materials.ice")
                 .find("m.yaml:1:29: error: materials.ice.cold_eta_cut: only `cold_expanded: zero-below-eta` takes "
                       "'cold_eta_cut' (here cold_expanded is none); set cold_expanded: zero-below-eta or remove "
@@ -235,7 +235,7 @@ TEST(Tillotson, RampAndCutKeysOnlyWithTheirOption) {
 TEST(Tillotson, PresetNamesComeFromTheOneTable) {
   const auto presets = TillotsonEos::presets();
   ASSERT_EQ(presets.size(), TillotsonEos::preset_names().size());
-  const sdk::ParameterSchema schema = TillotsonEos::schema();  // outlives the reference below
+  const sdk::ParameterSchema schema = TillotsonEos::declarations().schema();  // outlives the reference below
   const sdk::ParamSpec& preset = *schema.find("preset");
   ASSERT_EQ(preset.choices.size(), presets.size() + 1);
   EXPECT_EQ(preset.choices.front(), "none");
@@ -248,7 +248,7 @@ TEST(Tillotson, PresetNamesComeFromTheOneTable) {
 }
 
 TEST(Tillotson, SchemaDefaultsAreTheDocumentedOnes) {
-  const sdk::ParameterSchema s = TillotsonEos::schema();
+  const sdk::ParameterSchema s = TillotsonEos::declarations().schema();
   EXPECT_EQ(std::get<std::string>(s.find("preset")->default_value), "none");
   EXPECT_EQ(std::get<std::string>(s.find("cold_expanded")->default_value), "none");
   EXPECT_EQ(std::get<double>(s.find("pressure_floor")->default_value), 0.0);

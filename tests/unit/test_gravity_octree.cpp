@@ -33,7 +33,7 @@ using Overrides = std::vector<std::pair<std::string, sdk::ParamValue>>;
 template <class Solver>
 sdk::Parameters resolved(const Overrides& overrides) {
   sdk::Parameters p;
-  const sdk::ParameterSchema schema = Solver::schema();
+  const sdk::ParameterSchema schema = sdk::schema_of<Solver>();
   for (const auto& spec : schema.specs()) p.set(spec.name, spec.default_value);
   for (const auto& [name, value] : overrides) p.set(name, value);
   return p;

@@ -34,7 +34,7 @@ IdealGasEos ideal_gas(double gamma) {
 
 TillotsonEos basalt() {
   sdk::Parameters p;
-  for (const auto& spec : TillotsonEos::schema().specs()) p.set(spec.name, spec.default_value);
+  for (const auto& spec : TillotsonEos::declarations().schema().specs()) p.set(spec.name, spec.default_value);
   p.set("preset", std::string("basalt"));
   return TillotsonEos(p);
 }

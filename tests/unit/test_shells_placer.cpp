@@ -235,7 +235,7 @@ TEST(ShellsPlacer, RefusesABoxAndAMalformedRequest) {
 }
 
 TEST(ShellsPlacer, DeclaresRotate) {
-  const sdk::ParameterSchema s = ShellsPlacer::schema();
+  const sdk::ParameterSchema s = ShellsPlacer::declarations().schema();
   ASSERT_EQ(s.specs().size(), 1u);
   const sdk::ParamSpec* rotate = s.find("rotate");
   ASSERT_NE(rotate, nullptr);

@@ -287,4 +287,12 @@ class Declarations {
   Options defaults_{};
 };
 
+// The schema a component registers: its declarations' (T::declarations()), or T::schema() for a
+// component that writes its schema by hand (one without parameters, say).
+template <class T>
+ParameterSchema schema_of() {
+  if constexpr (requires { T::declarations().schema(); }) return T::declarations().schema();
+  else return T::schema();
+}
+
 }  // namespace ejecta::sdk
