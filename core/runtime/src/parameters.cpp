@@ -117,73 +117,42 @@ ParamSpec& ParameterSchema::add(ParamSpec s) {
   return specs_.back();
 }
 
+namespace {
+ParamSpec make_spec(std::string name, ParamType type, std::string doc, Dimension d = {}) {
+  ParamSpec s;
+  s.name = std::move(name);
+  s.type = type;
+  s.dimension = d;
+  s.doc = std::move(doc);
+  return s;
+}
+}  // namespace
+
 ParamSpec& ParameterSchema::real(std::string name, Dimension d, std::string doc) {
-  ParamSpec s;
-  s.name = std::move(name);
-  s.type = ParamType::real;
-  s.dimension = d;
-  s.doc = std::move(doc);
-  return add(std::move(s));
+  return add(make_spec(std::move(name), ParamType::real, std::move(doc), d));
 }
-
 ParamSpec& ParameterSchema::integer(std::string name, std::string doc) {
-  ParamSpec s;
-  s.name = std::move(name);
-  s.type = ParamType::integer;
-  s.doc = std::move(doc);
-  return add(std::move(s));
+  return add(make_spec(std::move(name), ParamType::integer, std::move(doc)));
 }
-
 ParamSpec& ParameterSchema::boolean(std::string name, std::string doc) {
-  ParamSpec s;
-  s.name = std::move(name);
-  s.type = ParamType::boolean;
-  s.doc = std::move(doc);
-  return add(std::move(s));
+  return add(make_spec(std::move(name), ParamType::boolean, std::move(doc)));
 }
-
 ParamSpec& ParameterSchema::string(std::string name, std::string doc) {
-  ParamSpec s;
-  s.name = std::move(name);
-  s.type = ParamType::string;
-  s.doc = std::move(doc);
-  return add(std::move(s));
+  return add(make_spec(std::move(name), ParamType::string, std::move(doc)));
 }
-
-ParamSpec& ParameterSchema::choice(std::string name, std::vector<std::string> choices,
-                                   std::string doc) {
-  ParamSpec s;
-  s.name = std::move(name);
-  s.type = ParamType::choice;
+ParamSpec& ParameterSchema::choice(std::string name, std::vector<std::string> choices, std::string doc) {
+  ParamSpec s = make_spec(std::move(name), ParamType::choice, std::move(doc));
   s.choices = std::move(choices);
-  s.doc = std::move(doc);
   return add(std::move(s));
 }
-
 ParamSpec& ParameterSchema::vec3(std::string name, Dimension d, std::string doc) {
-  ParamSpec s;
-  s.name = std::move(name);
-  s.type = ParamType::vec3;
-  s.dimension = d;
-  s.doc = std::move(doc);
-  return add(std::move(s));
+  return add(make_spec(std::move(name), ParamType::vec3, std::move(doc), d));
 }
-
 ParamSpec& ParameterSchema::string_list(std::string name, std::string doc) {
-  ParamSpec s;
-  s.name = std::move(name);
-  s.type = ParamType::string_list;
-  s.doc = std::move(doc);
-  return add(std::move(s));
+  return add(make_spec(std::move(name), ParamType::string_list, std::move(doc)));
 }
-
 ParamSpec& ParameterSchema::real_list(std::string name, Dimension d, std::string doc) {
-  ParamSpec s;
-  s.name = std::move(name);
-  s.type = ParamType::real_list;
-  s.dimension = d;
-  s.doc = std::move(doc);
-  return add(std::move(s));
+  return add(make_spec(std::move(name), ParamType::real_list, std::move(doc), d));
 }
 
 // -----------------------------------------------------------------------------------------------
