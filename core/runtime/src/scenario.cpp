@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -490,9 +491,10 @@ void ScenarioReader::impact() {
 // On the first reading a body whose density comes from its material is not known yet: the units
 // are placeholders then, and values written in them are checked on the second reading.
 void ScenarioReader::scene_units() {
-  bool all_known = true;
-  for (const auto& b : s_.bodies) all_known = all_known && (b.density > 0 || (!b.density_from_material && b.hydrostatic == HydrostaticMethod::none));
-  if (!all_known) {
+  const bool pending = std::any_of(s_.bodies.begin(), s_.bodies.end(), [](const BodySpec& b) {
+    return b.density <= 0 && (b.density_from_material || b.hydrostatic != HydrostaticMethod::none);
+  });
+  if (pending) {
     s_.scene_units["t_grav"] = {1.0, sdk::dim::time};
     s_.scene_units["t_ff"] = {1.0, sdk::dim::time};
     c_.units = &s_.scene_units;
