@@ -61,7 +61,7 @@ std::string DirectGravity::approximations() const {
   return softening_.describe(kernel_);
 }
 
-void DirectGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& /*step*/) {
+void DirectGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& step) {
   if (!set_up_) throw sdk::RuntimeError(std::string(kLabel) + ": compute() called before setup()");
   // One check per call, not per pair: re-resolved if the store was resized or swapped.
   const sdk::GravityFields& f = fields_.get(store);
@@ -95,8 +95,11 @@ void DirectGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& /*st
   // The self term is left out of both force and potential: it adds no force, and its potential
   // is an artefact of the softening (a resolution-dependent constant that would break the
   // bound-mass energy test).
+  // With individual time steps only the active targets are summed (from every source).
+  const std::int64_t targets = step.all_active() ? n : static_cast<std::int64_t>(step.active.size());
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t k = 0; k < targets; ++k) {
+    const std::int64_t i = step.all_active() ? k : static_cast<std::int64_t>(step.active[static_cast<std::size_t>(k)]);
     gravity::Target t;
     t.x = x[i];
     t.y = y[i];
@@ -113,7 +116,7 @@ void DirectGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& /*st
     gravity::store_result(s, G, static_cast<std::size_t>(i), f.gravity_acceleration, f.acceleration,
                           f.potential.data());
   }
-  last_pair_count_ = n > 1 ? n * (n - 1) : 0;
+  last_pair_count_ = n > 1 ? targets * (n - 1) : 0;
 }
 
 }  // namespace ejecta::plugins::gravity_direct

@@ -31,6 +31,7 @@ class DirectGravity final : public sdk::Gravity {
   void compute(sdk::ParticleStore& store, const sdk::StepInfo& step) override;
   // eps [m] once setup() has resolved it (the smallest when it follows h); 0 before.
   double softening_length() const override;
+  bool computes_subsets() const override { return true; }
   std::string approximations() const override;
 
   // Pair interactions evaluated by the last compute(): N (N - 1), 64-bit (counts of pairs

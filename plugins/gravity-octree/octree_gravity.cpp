@@ -38,9 +38,10 @@ struct Lists {
 EJECTA_SIMD_CLONES __attribute__((noinline)) void evaluate_group(
     const sdk::KernelTable& kernel, const gravity::Sources& src, const gravity::Multipoles& nodes,
     bool quadrupole, bool uniform, const double* x, const double* y, const double* z, const double* eps,
-    const double* rs2, std::uint32_t first, std::uint32_t count, gravity::Sums* out) {
+    const double* rs2, std::uint32_t first, std::uint32_t count, const std::uint32_t* targets,
+    gravity::Sums* out) {
   for (std::uint32_t k = 0; k < count; ++k) {
-    const std::uint32_t p = first + k;
+    const std::uint32_t p = targets ? targets[k] : first + k;  // tree order
     gravity::Target t;
     t.x = x[p];
     t.y = y[p];
@@ -275,6 +276,13 @@ void OctreeGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& step
     ids_[k] = static_cast<std::uint32_t>(k);
   }
   compute_moments();
+  // Individual time steps: which places in tree order are targets now.
+  const bool all = step.all_active();
+  if (!all) {
+    active_.assign(n, 0);
+    const auto rank = tree_.rank();
+    for (const std::uint32_t i : step.active) active_[rank[i]] = 1;
+  }
 
   // The relative criterion needs last step's |a|; on the first step (all zero) it falls back to
   // the geometric one. Read from the store, so a restart from a checkpoint continues exactly.
@@ -319,11 +327,23 @@ void OctreeGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& step
 
   static thread_local Lists lists;
   static thread_local std::vector<gravity::Sums> sums;
-  std::int64_t pp = 0, pn = 0;
-#pragma omp parallel for schedule(dynamic, 1) reduction(+ : pp, pn)
+  static thread_local std::vector<std::uint32_t> targets;
+  std::int64_t pp = 0, pn = 0, walked = 0, computed = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : pp, pn, walked, computed)
   for (std::int64_t gi = 0; gi < ngroups; ++gi) {
     const sdk::Octree::Group& group = groups_[static_cast<std::size_t>(gi)];
-    const std::uint32_t first = group.first, count = group.count;
+    const std::uint32_t first = group.first;
+    // With a subset active, the group's active members (tree order); the walk still uses the
+    // whole group's box, so each of them gets exactly the lists it would get with all active.
+    targets.clear();
+    if (!all) {
+      for (std::uint32_t p = first; p < first + group.count; ++p)
+        if (active_[p]) targets.push_back(p);
+      if (targets.empty()) continue;
+    }
+    const std::uint32_t count = all ? group.count : static_cast<std::uint32_t>(targets.size());
+    ++walked;
+    computed += count;
     // The group's box and largest softening: those of its sibling nodes together.
     double glo[3], ghi[3], gsoft = 0.0;
     for (int k = 0; k < 3; ++k) {
@@ -341,7 +361,7 @@ void OctreeGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& step
     double amin = 0.0;
     if (relative) {
       amin = std::numeric_limits<double>::infinity();
-      for (std::uint32_t p = first; p < first + count; ++p) {
+      for (std::uint32_t p = first; p < first + group.count; ++p) {
         const std::uint32_t i = order[p];
         amin = std::min(amin, std::sqrt(grav.x[i] * grav.x[i] + grav.y[i] * grav.y[i] + grav.z[i] * grav.z[i]));
       }
@@ -431,14 +451,16 @@ void OctreeGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& step
     nodes.n = static_cast<std::int64_t>(lists.nx.size());
     sums.resize(count);
     evaluate_group(*kernel_, src, nodes, quadrupole, uniform, tx, ty, tz, eps_.data(), rs2_.data(), first, count,
-                   sums.data());
+                   all ? nullptr : targets.data(), sums.data());
     pp += static_cast<std::int64_t>(count) * (src.n - 1);
     pn += static_cast<std::int64_t>(count) * nodes.n;
     for (std::uint32_t k = 0; k < count; ++k)
-      gravity::store_result(sums[k], G, order[first + k], grav, acc, potential.data());
+      gravity::store_result(sums[k], G, order[all ? first + k : targets[k]], grav, acc, potential.data());
   }
   stats_.particle_interactions = pp;
   stats_.node_interactions = pn;
+  stats_.groups = walked;
+  stats_.targets = computed;
 }
 
 }  // namespace ejecta::plugins::gravity_octree

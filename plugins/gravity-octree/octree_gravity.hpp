@@ -53,7 +53,8 @@ struct OctreeStats {
   std::int64_t particle_interactions = 0;  // target-particle pairs
   std::int64_t node_interactions = 0;      // target-node (multipole) pairs
   std::int64_t nodes = 0;
-  std::int64_t groups = 0;
+  std::int64_t groups = 0;         // groups walked (those with an active particle)
+  std::int64_t targets = 0;        // particles whose gravity was computed
   bool rebuilt = false;
 };
 
@@ -84,6 +85,9 @@ class OctreeGravity final : public sdk::Gravity {
   void setup(sdk::ParticleStore& store, const sdk::SceneInfo& scene) override;
   void compute(sdk::ParticleStore& store, const sdk::StepInfo& step) override;
   double softening_length() const override;
+  // Individual time steps: the tree holds every particle at its current position; groups
+  // without an active particle are skipped, and a group's walk serves its active members only.
+  bool computes_subsets() const override { return true; }
   std::string approximations() const override;
 
   const OctreeOptions& options() const { return options_; }
@@ -109,6 +113,7 @@ class OctreeGravity final : public sdk::Gravity {
   std::vector<double> mass_, cx_, cy_, cz_, qxx_, qyy_, qzz_, qxy_, qxz_, qyz_;
   std::vector<double> eps_max_, b_max_;
   std::vector<WalkNode> walk_;  // what the walk reads of each node, packed
+  std::vector<std::uint8_t> active_;  // tree order: 1 for the particles StepInfo::active names
   OctreeStats stats_;
 };
 

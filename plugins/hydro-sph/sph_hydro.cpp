@@ -193,7 +193,7 @@ void SphHydro::constrain(sdk::ParticleStore& store) {
 // by Newton's method safeguarded by bisection; F increases with h. Candidates are gathered out
 // to kGrow times the support of the current h; a particle whose root lies beyond is moved to
 // the edge and gathered again in the next round.
-void SphHydro::solve_smoothing_lengths(sdk::ParticleStore& store) {
+void SphHydro::solve_smoothing_lengths(sdk::ParticleStore& store, std::span<const std::uint32_t> active) {
   const SphFields& fields = fields_.get(store, options_);
   const auto x = fields.x;
   const auto m = fields.m;
@@ -202,7 +202,9 @@ void SphHydro::solve_smoothing_lengths(sdk::ParticleStore& store) {
   const std::size_t n = h.size();
   const sdk::KernelTable& kernel = bindings_.kernel;
   const double support = kernel.support(), eta3 = eta_ * eta_ * eta_, hmin = options_.h_min, hmax = h_max_;
-  std::vector<char> done(n, 0);
+  // With a subset active the others keep their h and rho (no gather, no iteration).
+  std::vector<char> done(n, active.empty() ? 0 : 1);
+  for (const std::uint32_t i : active) done[i] = 0;
   radius_.resize(n);
   for (int round = 0; round < kRounds; ++round) {
     double rmax = 0;
@@ -312,8 +314,8 @@ SphArrays SphHydro::arrays(const SphFields& f) const {
   return a;
 }
 
-void SphHydro::compute(sdk::ParticleStore& store, const sdk::StepInfo& /*step*/) {
-  if (options_.summation) solve_smoothing_lengths(store);
+void SphHydro::compute(sdk::ParticleStore& store, const sdk::StepInfo& step) {
+  if (options_.summation) solve_smoothing_lengths(store, step.active);
   const SphFields& f = fields_.get(store, options_);
   evaluate_eos_by_material(bindings_.eos, f.material, f.rho, f.u, f.P, f.c, eos_scratch_);
   const auto x = f.x;
@@ -324,8 +326,12 @@ void SphHydro::compute(sdk::ParticleStore& store, const sdk::StepInfo& /*step*/)
   for (std::size_t i = 0; i < n; ++i) radius_[i] = kernel.support() * h[i];
   if (n == 0) return;
   search_.build(x, 0.5 * typical_radius(radius_), domain_);
-  search_.symmetric(x, radius_, list_);
-  const SphArrays a = arrays(f);
+  // Individual time steps: lists (and so rates) for the active particles only; their
+  // neighbours enter with the state the scheduler predicted for them.
+  if (step.all_active()) search_.symmetric(x, radius_, list_);
+  else search_.symmetric(x, radius_, step.active, list_);
+  SphArrays a = arrays(f);
+  if (!step.all_active()) a.rows = step.active.data();
   const SphCoefficients k{options_.alpha, options_.beta, options_.xsph};
   const bool periodic = domain_.any_periodic();
   kernel.dispatch([&](auto p) {

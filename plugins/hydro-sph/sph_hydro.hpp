@@ -58,6 +58,8 @@ class SphHydro final : public sdk::Hydro {
   void compute(sdk::ParticleStore& store, const sdk::StepInfo& step) override;
   double smoothing_length() const override { return min_h_; }
   std::string drift_velocity() const override;
+  bool computes_subsets() const override { return true; }
+  const sdk::NeighbourList* neighbours() const override { return &list_; }
   std::string approximations() const override;
 
   const SphOptions& options() const { return options_; }
@@ -65,7 +67,8 @@ class SphHydro final : public sdk::Hydro {
   double eta() const { return eta_; }
 
  private:
-  void solve_smoothing_lengths(sdk::ParticleStore& store);  // summation density
+  // Summation density, for the `active` particles (empty: all).
+  void solve_smoothing_lengths(sdk::ParticleStore& store, std::span<const std::uint32_t> active);
   void tie_h_to_density(sdk::ParticleStore& store);         // continuity density
   SphArrays arrays(const SphFields& f) const;
 

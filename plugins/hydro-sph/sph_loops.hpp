@@ -42,6 +42,10 @@ struct SphArrays {
   double* drho = nullptr;  // d(rho)/dt, or nullptr (summation density)
   double* vsig = nullptr;
   double *xsph_x = nullptr, *xsph_y = nullptr, *xsph_z = nullptr;  // or nullptr
+  // The particle of each row of the neighbour list (individual time steps: the active ones),
+  // or nullptr when row i is particle i.
+  const std::uint32_t* rows = nullptr;
+  std::size_t row(std::size_t k) const { return rows ? rows[k] : k; }
 };
 
 struct SphCoefficients {
@@ -80,11 +84,13 @@ void density_summation(const sdk::KernelTable& kernel, const sdk::Domain& dom, c
 template <int P, bool Periodic>
 void balsara_factors(const sdk::KernelTable& kernel, const sdk::Domain& dom, const sdk::NeighbourList& list,
                      const SphArrays& a, double* divv, double* balsara) {
+  const std::size_t rows = list.size();
 #pragma omp parallel for schedule(dynamic, 128)
-  for (std::size_t i = 0; i < a.n; ++i) {
+  for (std::size_t k = 0; k < rows; ++k) {
+    const std::size_t i = a.row(k);
     const double inv_hi = 1.0 / a.h[i], inv_hi4 = inv_hi * inv_hi * inv_hi * inv_hi;
     double div = 0, cx = 0, cy = 0, cz = 0;
-    for (std::int64_t s = list.offset[i]; s < list.offset[i + 1]; ++s) {
+    for (std::int64_t s = list.offset[k]; s < list.offset[k + 1]; ++s) {
       const std::uint32_t j = list.index[s];
       double dx = a.x[i] - a.x[j], dy = a.y[i] - a.y[j], dz = a.z[i] - a.z[j];
       separation<Periodic>(dom, dx, dy, dz);
@@ -107,15 +113,17 @@ void balsara_factors(const sdk::KernelTable& kernel, const sdk::Domain& dom, con
   }
 }
 
-// Momentum, energy (and continuity) rates, signal speeds and XSPH corrections; overwrites the
-// rate arrays and adds to the accelerations.
+// Momentum, energy (and continuity) rates, signal speeds and XSPH corrections of every row of
+// `list` (a.row: the particle of each); overwrites their rates and adds to their accelerations.
 template <int P, bool Periodic>
 void forces(const sdk::KernelTable& kernel, const sdk::Domain& dom, const sdk::NeighbourList& list,
             const SphArrays& a, const SphCoefficients& k) {
   const bool visc_switch = a.balsara != nullptr;
   const bool xsph = a.xsph_x != nullptr;
+  const std::size_t rows = list.size();
 #pragma omp parallel for schedule(dynamic, 128)
-  for (std::size_t i = 0; i < a.n; ++i) {
+  for (std::size_t r = 0; r < rows; ++r) {
+    const std::size_t i = a.row(r);
     const double xi = a.x[i], yi = a.y[i], zi = a.z[i];
     const double vxi = a.vx[i], vyi = a.vy[i], vzi = a.vz[i];
     const double hi = a.h[i], inv_hi = 1.0 / hi, inv_hi4 = inv_hi * inv_hi * inv_hi * inv_hi;
@@ -123,7 +131,7 @@ void forces(const sdk::KernelTable& kernel, const sdk::Domain& dom, const sdk::N
     const double fi = visc_switch ? a.balsara[i] : 1.0;
     double axi = 0, ayi = 0, azi = 0, dui = 0, drhoi = 0, vsig = ci;
     double sx = 0, sy = 0, sz = 0;
-    for (std::int64_t s = list.offset[i]; s < list.offset[i + 1]; ++s) {
+    for (std::int64_t s = list.offset[r]; s < list.offset[r + 1]; ++s) {
       const std::uint32_t j = list.index[s];
       double dx = xi - a.x[j], dy = yi - a.y[j], dz = zi - a.z[j];
       separation<Periodic>(dom, dx, dy, dz);

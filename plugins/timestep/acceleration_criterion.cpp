@@ -1,5 +1,6 @@
 #include "acceleration_criterion.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -111,6 +112,24 @@ double AccelerationCriterion::vote(const sdk::ParticleStore& store,
                             " s (a_max = " + sdk::format_number(a_max) + " m s^-2, L = " + sdk::format_number(L) +
                             " m)");
   return dt;
+}
+
+// Individual steps: A2 per particle, dt_i = f sqrt(L / |a_i|), with the same L as the global vote.
+void AccelerationCriterion::vote_each(const sdk::ParticleStore& store, const sdk::TimestepContext& ctx,
+                                      std::span<const std::uint32_t> active, std::span<double> dt) {
+  const double L = options_.length ? *options_.length : ctx.length_scale;
+  const sdk::ConstVec3Span a = fields_.get(store).acceleration;
+  const double f = options_.fraction;
+  const auto count = static_cast<std::int64_t>(active.empty() ? dt.size() : active.size());
+  std::int64_t bad = !(std::isfinite(L) && L > 0.0) ? 1 : 0;
+#pragma omp parallel for schedule(static) reduction(+ : bad)
+  for (std::int64_t k = 0; k < count; ++k) {
+    const std::size_t i = active.empty() ? static_cast<std::size_t>(k) : active[static_cast<std::size_t>(k)];
+    const double a2 = a.x[i] * a.x[i] + a.y[i] * a.y[i] + a.z[i] * a.z[i];
+    bad += std::isfinite(a2) ? 0 : 1;
+    if (a2 > 0.0) dt[i] = std::min(dt[i], f * std::sqrt(L / std::sqrt(a2)));
+  }
+  if (bad > 0) vote(store, ctx);  // names the culprit (or the missing length scale) and throws
 }
 
 }  // namespace ejecta::plugins::timestep

@@ -37,6 +37,8 @@ class AccelerationCriterion final : public sdk::TimestepCriterion {
   // Throws sdk::RuntimeError when an acceleration is not finite, when no positive length scale
   // is known, or when the step would underflow to 0.
   double vote(const sdk::ParticleStore& store, const sdk::TimestepContext& ctx) override;
+  void vote_each(const sdk::ParticleStore& store, const sdk::TimestepContext& ctx,
+                 std::span<const std::uint32_t> active, std::span<double> dt) override;
 
   const AccelerationCriterionOptions& options() const { return options_; }
   // a_max and L of the last vote (for diagnostics).

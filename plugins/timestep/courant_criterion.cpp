@@ -1,5 +1,6 @@
 #include "courant_criterion.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -111,6 +112,26 @@ double CourantCriterion::vote(const sdk::ParticleStore& store,
     throw sdk::RuntimeError(std::string(kLabel) + ": time step underflows to " + sdk::format_number(dt) +
                             " s (min h / v_sig = " + sdk::format_number(t_min) + " s)");
   return dt;
+}
+
+// Individual steps: dt_i = C h_i / v_sig,i for each active particle with v_sig > 0.
+void CourantCriterion::vote_each(const sdk::ParticleStore& store, const sdk::TimestepContext& ctx,
+                                 std::span<const std::uint32_t> active, std::span<double> dt) {
+  const CourantFields& f = fields_.get(store);
+  const double* __restrict h = f.smoothing_length.data();
+  const double* __restrict v_sig = f.signal_speed.data();
+  const double C = options_.factor;
+  const auto count = static_cast<std::int64_t>(active.empty() ? dt.size() : active.size());
+  std::int64_t bad = 0;
+#pragma omp parallel for schedule(static) reduction(+ : bad)
+  for (std::int64_t k = 0; k < count; ++k) {
+    const std::size_t i = active.empty() ? static_cast<std::size_t>(k) : active[static_cast<std::size_t>(k)];
+    const double vi = v_sig[i];
+    const bool votes = vi > 0.0;
+    bad += (bad_signal_speed(vi) || (votes && bad_smoothing_length(h[i]))) ? 1 : 0;
+    if (votes) dt[i] = std::min(dt[i], C * h[i] / vi);
+  }
+  if (bad > 0) vote(store, ctx);  // names the first bad particle and throws
 }
 
 }  // namespace ejecta::plugins::timestep

@@ -47,6 +47,8 @@ class CourantCriterion final : public sdk::TimestepCriterion {
   // than returning a NaN that the scheduler would only report without the culprit.
   // Also throws when the step underflows to 0.
   double vote(const sdk::ParticleStore& store, const sdk::TimestepContext& ctx) override;
+  void vote_each(const sdk::ParticleStore& store, const sdk::TimestepContext& ctx,
+                 std::span<const std::uint32_t> active, std::span<double> dt) override;
   std::string approximations() const override { return {}; }
 
   const CourantCriterionOptions& options() const { return options_; }

@@ -1,46 +1,19 @@
 // Exact restart: 2N steps in one go and N steps + restart + N steps give bitwise identical
 // snapshots and the same diagnostics.
 #include <gtest/gtest.h>
-#include <hdf5.h>
 
 #include <cstring>
 #include <fstream>
 #include <functional>
 #include <map>
 
+#include "snapshot_bytes.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace ejecta::test;
 
 namespace {
-// Every dataset of the particle group (PartType0 for SPH gas, PartType1 for N-body) as raw bytes.
-std::map<std::string, std::vector<unsigned char>> datasets(const fs::path& file) {
-  std::map<std::string, std::vector<unsigned char>> out;
-  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  EXPECT_GE(f, 0) << file;
-  if (f < 0) return out;
-  const char* group = H5Lexists(f, "PartType0", H5P_DEFAULT) > 0 ? "/PartType0" : "/PartType1";
-  const hid_t g = H5Gopen2(f, group, H5P_DEFAULT);
-  hsize_t n = 0;
-  H5Gget_num_objs(g, &n);
-  for (hsize_t i = 0; i < n; ++i) {
-    char name[256];
-    H5Gget_objname_by_idx(g, i, name, sizeof name);
-    const hid_t d = H5Dopen2(g, name, H5P_DEFAULT);
-    const hid_t t = H5Dget_type(d);
-    const hsize_t bytes = H5Dget_storage_size(d);
-    std::vector<unsigned char> buf(bytes);
-    if (bytes) H5Dread(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data());
-    out[name] = std::move(buf);
-    H5Tclose(t);
-    H5Dclose(d);
-  }
-  H5Gclose(g);
-  H5Fclose(f);
-  return out;
-}
-
 std::vector<std::string> common_args(const fs::path& out) {
   return {"run", source_path("scenarios/verification/cold_collapse.yaml").string(), "--quiet", "--out", out.string(),
           "--set", "bodies.sphere.nodes_across=8", "--set", "output.snapshot_every=0.05 t_ff",
@@ -85,7 +58,7 @@ void expect_bitwise_restart(const std::function<std::vector<std::string>(const f
   ASSERT_GE(snaps.size(), 3u);
   for (const auto& s : snaps) {
     ASSERT_TRUE(fs::exists(b / s)) << s;
-    const auto da = datasets(a / s), db = datasets(b / s);
+    const auto da = particle_datasets(a / s), db = particle_datasets(b / s);
     ASSERT_FALSE(da.empty());
     ASSERT_EQ(da.size(), db.size()) << s;
     for (const auto& [name, bytes] : da) {

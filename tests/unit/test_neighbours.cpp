@@ -209,6 +209,39 @@ TEST(NeighbourSearch, SymmetricRadiiWiderThanTheCellsStayExact) {
   EXPECT_THROW(grid.build(c.store.vec3("position"), 0.0), RuntimeError);
 }
 
+// Individual time steps: the rows of a subset are exactly those of the full symmetric lists,
+// also where a few radii are far wider than the cells (the reach of an inactive particle must
+// still find the active one), for a sparse subset (searched row by row) and a dense one (the
+// full lists, copied out), with any thread count.
+TEST(NeighbourSearch, SymmetricRowsOfASubsetMatchTheFullLists) {
+  Cloud c = make_cloud(3000, 6);
+  for (std::size_t i = 0; i < c.radius.size(); i += 97) c.radius[i] = 0.6;  // ejecta-like outliers
+  const auto x = c.store.vec3("position");
+  NeighbourSearch grid;
+  grid.build(x, 0.1);
+  NeighbourList full;
+  grid.symmetric(x, c.radius, full);
+  for (std::size_t stride : {211u, 3u}) {  // 15 rows (row by row), 1000 rows (copied out)
+    SCOPED_TRACE("every " + std::to_string(stride) + "th particle");
+    std::vector<std::uint32_t> rows;
+    for (std::size_t i = 5; i < x.n; i += stride) rows.push_back(static_cast<std::uint32_t>(i));
+    const int threads = omp_get_max_threads();
+    for (int t : {1, std::max(2, threads)}) {
+      omp_set_num_threads(t);
+      NeighbourList sub;
+      grid.symmetric(x, c.radius, rows, sub);
+      ASSERT_EQ(sub.size(), rows.size());
+      for (std::size_t k = 0; k < rows.size(); ++k) {
+        const std::uint32_t i = rows[k];
+        const std::vector<std::uint32_t> want(full.index.begin() + full.offset[i], full.index.begin() + full.offset[i + 1]);
+        const std::vector<std::uint32_t> got(sub.index.begin() + sub.offset[k], sub.index.begin() + sub.offset[k + 1]);
+        ASSERT_EQ(got, want) << "row of particle " << i << " with " << t << " threads";
+      }
+    }
+    omp_set_num_threads(threads);
+  }
+}
+
 TEST(NeighbourSearchPeriodic, BoxPeriodicInXyzMatchesBruteForce) {
   // Not centred on the origin, and not a cube.
   const Domain d = box(true, true, true, {-1.0, -0.5, 0.25}, {1.0, 0.5, 1.75});

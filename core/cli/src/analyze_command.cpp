@@ -162,11 +162,11 @@ int run(const Args& a) {
   const fs::path first = path.parent_path() / io::snapshot_file_name(0);
   std::error_code ec;
   const bool have_first = fs::is_regular_file(first, ec) && !fs::equivalent(first, path, ec);
-  const sdk::StepInfo step{snap.step, snap.time, 0.0};
+  const sdk::StepInfo step{snap.step, snap.time, 0.0, {}};
   if (have_first) {
     const core::verification::Snapshot start = core::verification::read_snapshot(first);
     const sdk::ParticleStore initial = store_of(start);
-    for (auto& p : passes) p.pass->begin(initial, {{start.step, start.time, 0.0}, scene});
+    for (auto& p : passes) p.pass->begin(initial, {{start.step, start.time, 0.0, {}}, scene});
   } else {
     for (auto& p : passes) p.pass->begin(store, {step, scene});
   }

@@ -273,6 +273,95 @@ void NeighbourSearch::symmetric(ConstVec3Span x, std::span<const double> radius,
   }
 }
 
+void NeighbourSearch::symmetric(ConstVec3Span x, std::span<const double> radius,
+                                std::span<const std::uint32_t> rows, NeighbourList& out) const {
+  const std::size_t nr = rows.size();
+  // A large share of rows, or a periodic box: the full lists, then the rows copied out.
+  if (domain_.any_periodic() || 8 * nr > n_) {
+    symmetric(x, radius, all_);
+    out.offset.assign(nr + 1, 0);
+    for (std::size_t k = 0; k < nr; ++k) out.offset[k + 1] = out.offset[k] + all_.offset[rows[k] + 1] - all_.offset[rows[k]];
+    out.index.resize(static_cast<std::size_t>(out.offset.back()));
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < nr; ++k)
+      std::copy(all_.index.begin() + all_.offset[rows[k]], all_.index.begin() + all_.offset[rows[k] + 1],
+                out.index.begin() + out.offset[k]);
+    return;
+  }
+  if (x.n != n_ || radius.size() != n_)
+    throw RuntimeError("NeighbourSearch: query over " + std::to_string(x.n) + " particles and " +
+                       std::to_string(radius.size()) + " radii, but the grid was built for " + std::to_string(n_));
+  // Per cell, the largest radius of its particles; the farthest any particle reaches.
+  const std::size_t ncell = cells();
+  cell_reach_.assign(ncell, 0.0);
+  double rmax = 0;
+  for (std::size_t c = 0; c < ncell; ++c)
+    for (std::int64_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s)
+      cell_reach_[c] = std::max(cell_reach_[c], radius[sorted_[static_cast<std::size_t>(s)]]);
+  for (double r : cell_reach_) rmax = std::max(rmax, r);
+  const int max_threads = omp_get_max_threads();
+  auto& local = local_;
+  if (local.size() < static_cast<std::size_t>(max_threads)) local.resize(static_cast<std::size_t>(max_threads));
+  std::vector<std::size_t> block(static_cast<std::size_t>(max_threads) + 1, nr);
+  out.offset.assign(nr + 1, 0);
+  int used = 1;
+#pragma omp parallel
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+#pragma omp single
+    used = nt;
+    const std::size_t lo_k = nr * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
+    const std::size_t hi_k = nr * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
+    block[static_cast<std::size_t>(t)] = lo_k;
+    auto& buf = local[static_cast<std::size_t>(t)];
+    buf.clear();
+    for (std::size_t k = lo_k; k < hi_k; ++k) {
+      const std::uint32_t i = rows[k];
+      const std::size_t first = buf.size();
+      const double ri = radius[i], reach = std::max(ri, rmax);
+      const double p[3] = {x.x[i], x.y[i], x.z[i]};
+      std::int64_t lo[3], hi[3];
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor((p[a] - reach - origin_[a]) / width_[a])));
+        hi[a] = std::min<std::int64_t>(dims_[a] - 1,
+                                       static_cast<std::int64_t>(std::floor((p[a] + reach - origin_[a]) / width_[a])));
+      }
+      // Distance along one axis from the row's particle to cell c's slab (0 inside it).
+      auto gap = [&](std::int64_t c, int a) {
+        const double l = origin_[a] + static_cast<double>(c) * width_[a], u = l + width_[a];
+        return std::max({0.0, l - p[a], p[a] - u});
+      };
+      for (std::int64_t oz = lo[2]; oz <= hi[2]; ++oz) {
+        const double gz = gap(oz, 2);
+        for (std::int64_t oy = lo[1]; oy <= hi[1]; ++oy) {
+          const double gy = gap(oy, 1), gyz = gy * gy + gz * gz;
+          const std::int64_t row = dims_[0] * (oy + dims_[1] * oz);
+          for (std::int64_t ox = lo[0]; ox <= hi[0]; ++ox) {
+            const std::int64_t cell = ox + row;
+            const double gx = gap(ox, 0), r = std::max(ri, cell_reach_[static_cast<std::size_t>(cell)]);
+            if (gx * gx + gyz >= r * r) continue;  // nothing in the cell can be a neighbour
+            for (std::int64_t s = cell_start_[cell]; s < cell_start_[cell + 1]; ++s) {
+              const std::uint32_t j = sorted_[static_cast<std::size_t>(s)];
+              const double dx = sx_[s] - p[0], dy = sy_[s] - p[1], dz = sz_[s] - p[2];
+              const double rr = std::max(ri, radius[j]);
+              if (dx * dx + dy * dy + dz * dz < rr * rr && j != i) buf.push_back(j);
+            }
+          }
+        }
+      }
+      std::sort(buf.begin() + static_cast<std::ptrdiff_t>(first), buf.end());
+      out.offset[k + 1] = static_cast<std::int64_t>(buf.size() - first);
+    }
+  }
+  block[static_cast<std::size_t>(used)] = nr;
+  std::partial_sum(out.offset.begin(), out.offset.end(), out.offset.begin());
+  out.index.resize(static_cast<std::size_t>(out.offset.back()));
+#pragma omp parallel for schedule(static, 1)
+  for (int t = 0; t < used; ++t)
+    std::copy(local[static_cast<std::size_t>(t)].begin(), local[static_cast<std::size_t>(t)].end(),
+              out.index.begin() + out.offset[block[static_cast<std::size_t>(t)]]);
+}
+
 std::vector<std::uint64_t> morton_keys(ConstVec3Span x) {
   const Box b = bounding_box(x);
   double scale[3];

@@ -133,6 +133,10 @@ CoreSection timestep_section() {
   p.real("dt_min_fraction", dim::none,
          "The run stops with an error when the step falls below this fraction of run.end_time")
       .def(1e-12).positive().max(1.0);
+  p.integer("bin_limit",
+            "run.timesteps: individual: the largest difference in time bins between hydro neighbours (the Saitoh & "
+            "Makino 2009 limiter; 2: steps at most 4x a neighbour's; 0: neighbours share a bin, more accurate and slower)")
+      .def(std::int64_t{2}).min(0).max(8);
   return {"timestep", "Beside these keys, one entry per timestep criterion (`acceleration: {fraction: 0.25}`); the step is the smallest vote.", p};
 }
 
@@ -140,7 +144,11 @@ CoreSection run_section() {
   ParameterSchema p;
   p.real("end_time", dim::time, "Simulated time at which the run stops (scene units: t_grav, t_ff of the target: the impact's, else the most massive body)")
       .required().positive();
-  p.integer("max_steps", "The run stops after this many steps").def(std::int64_t{1000000}).min(0);
+  p.integer("max_steps", "The run stops after this many steps (individual time steps: at the end of the block in which it is reached)").def(std::int64_t{1000000}).min(0);
+  p.choice("timesteps", {"global", "individual"},
+           "global: every particle takes the smallest step any criterion asks for; individual: each takes its own "
+           "in power-of-two time bins (docs/timesteps.md), with only the particles whose step ends computed")
+      .def(std::string{"global"});
   p.integer("checkpoint_every", "Steps between checkpoints; 0: none").def(std::int64_t{0}).min(0);
   p.integer("checkpoint_keep", "How many of the latest checkpoints to keep").def(std::int64_t{2}).min(1);
   p.integer("threads", "OpenMP threads; 0: OpenMP's default (all cores); also --threads").def(std::int64_t{0}).min(0);

@@ -11,6 +11,7 @@
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/format.hpp"
 #include "ejecta/sdk/log.hpp"
+#include "time_bins.hpp"
 
 namespace ejecta::core {
 
@@ -21,6 +22,8 @@ namespace {
 constexpr double inf = std::numeric_limits<double>::infinity();
 }  // namespace
 
+Scheduler::~Scheduler() = default;
+
 Scheduler::Scheduler(Simulation& sim) : sim_(sim) {
   const Scenario& s = sim_.scenario();
   end_time_ = s.run.real("end_time");
@@ -29,6 +32,19 @@ Scheduler::Scheduler(Simulation& sim) : sim_(sim) {
   snapshot_every_ = s.output.has("snapshot_every") ? s.output.real("snapshot_every") : 0.0;
   dt_max_ = s.timestep.has("dt_max") ? s.timestep.real("dt_max") : inf;
   dt_min_ = s.timestep.real("dt_min_fraction") * end_time_;
+  bin_limit_ = static_cast<int>(s.timestep.integer("bin_limit"));
+  individual_ = s.run.string("timesteps") == "individual";
+  if (individual_) {
+    // Every rate-producing component must be able to compute for a subset of the particles.
+    auto refuse = [&](const std::string& what) {
+      throw sdk::InputError("run.timesteps: individual: " + what +
+                            " computes rates for every particle at once, not for the active ones of a time "
+                            "bin; use run.timesteps: global with it");
+    };
+    if (sim_.gravity() && !sim_.gravity()->computes_subsets()) refuse("gravity." + s.gravity->name);
+    if (sim_.hydro() && !sim_.hydro()->computes_subsets()) refuse("hydro." + s.hydro->name);
+    bins_ = std::make_unique<TimeBins>(sim_);
+  }
   analysis_ticks_.assign(sim_.analyses().size(), 1);
   steady_history_.assign(sim_.analyses().size(), {});
   last_run_step_.assign(sim_.analyses().size(), -1);
@@ -217,7 +233,8 @@ void Scheduler::write_checkpoint(const sdk::StepInfo& now) {
   sim_.bus().publish(CheckpointDue{sim_, now, st});
 }
 
-std::string Scheduler::run_analyses(const sdk::StepInfo& now, bool at_start, bool at_end, bool cadence) {
+std::string Scheduler::run_analyses(const sdk::StepInfo& now, bool at_start, bool at_end, bool cadence,
+                                    std::int64_t previous_step) {
   auto& passes = sim_.analyses();
   std::string stop;
   for (std::size_t a = 0; a < passes.size(); ++a) {
@@ -225,7 +242,9 @@ std::string Scheduler::run_analyses(const sdk::StepInfo& now, bool at_start, boo
     bool due = (at_start && (spec.at == "start" || spec.at == "both")) ||
                (at_end && (spec.at == "end" || spec.at == "both"));
     if (cadence) {
-      if (spec.every_steps > 0 && now.step % spec.every_steps == 0) due = true;
+      // every_steps: due when a multiple of it was reached since the last call (every step
+      // with global steps; individual steps call at block ends only).
+      if (spec.every_steps > 0 && now.step / spec.every_steps > previous_step / spec.every_steps) due = true;
       if (spec.every_time > 0 && now.time >= static_cast<double>(analysis_ticks_[a]) * spec.every_time) {
         due = true;
         while (static_cast<double>(analysis_ticks_[a]) * spec.every_time <= now.time) ++analysis_ticks_[a];
@@ -291,7 +310,7 @@ RunResult Scheduler::run_steps(const std::optional<fs::path>& restart, sdk::Step
       PhaseTimer timer(sim_.timings(), "io");
       st = io::read_checkpoint(*restart, store);
     }
-    now = {st.step, st.time, st.reals.count("last_dt") ? st.reals.at("last_dt") : 0.0};
+    now = {st.step, st.time, st.reals.count("last_dt") ? st.reals.at("last_dt") : 0.0, {}};
     snapshot_index_ = st.integers.at("snapshot_index");
     snapshot_tick_ = st.integers.at("snapshot_tick");
     last_snapshot_step_ = st.integers.at("last_snapshot_step");
@@ -384,116 +403,137 @@ RunResult Scheduler::run_steps(const std::optional<fs::path>& restart, sdk::Step
     return {};
   };
   bool ended = false;  // the end-of-run passes have run
+  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
   while (true) {
     if (reason.empty()) reason = finished();
     if (!reason.empty()) break;
-    Vote vote;
-    {
-      PhaseTimer timer(sim_.timings(), "timestep");
-      vote = choose_dt(now);
-    }
-    const double dt = vote.dt, half = 0.5 * dt;
-    {
-      PhaseTimer timer(sim_.timings(), "integrate");
-#pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) {  // kick, then drift
-        v.x[i] += half * a.x[i];
-        v.y[i] += half * a.y[i];
-        v.z[i] += half * a.z[i];
-        x.x[i] += dt * v.x[i];
-        x.y[i] += dt * v.y[i];
-        x.z[i] += dt * v.z[i];
+    const std::int64_t previous_step = now.step;
+    if (individual_) {
+      // One block of individual steps (time_bins.hpp), ending at the next output time or
+      // end_time at the latest; the guard and the diagnostics see every sub-step.
+      TimeBins::Limits limits;
+      limits.dt_max = dt_max_;
+      limits.dt_min = dt_min_;
+      limits.cap = end_time_, limits.cap_by = "end_time";
+      if (snapshot_every_ > 0) {
+        const double next_snapshot = static_cast<double>(snapshot_tick_) * snapshot_every_;
+        if (next_snapshot > now.time && next_snapshot < limits.cap) limits.cap = next_snapshot, limits.cap_by = "output";
       }
-      if (drift_extra.x) {
-#pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) {
-          x.x[i] += dt * drift_extra.x[i];
-          x.y[i] += dt * drift_extra.y[i];
-          x.z[i] += dt * drift_extra.z[i];
-        }
+      limits.damping_time = damping_time_;
+      limits.bin_limit = bin_limit_;
+      now = bins_->run_block(now, limits, [&](const SubStep& sub) {
+        check_state(sub.step);
+        const Totals totals = sim_.totals();
+        sim_.bus().publish(StepEnded{sim_, sub.step, sub.limited_by, totals, wall(), sub.active, sub.bin_min, sub.bin_max});
+      });
+    } else {
+      Vote vote;
+      {
+        PhaseTimer timer(sim_.timings(), "timestep");
+        vote = choose_dt(now);
       }
-      if (domain.any_periodic()) {
+      const double dt = vote.dt, half = 0.5 * dt;
+      {
+        PhaseTimer timer(sim_.timings(), "integrate");
 #pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) {
-          x.x[i] = domain.wrap(x.x[i], 0);
-          x.y[i] = domain.wrap(x.y[i], 1);
-          x.z[i] = domain.wrap(x.z[i], 2);
-        }
-      }
-      for (auto& e : evolved) {
-        double* f = e.value;
-        const double* r = e.rate;
-        double* h = e.half.data();
-#pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) {  // half kick, then the value predicted to t + dt
-          h[i] = f[i] + half * r[i];
-          f[i] = h[i] + half * r[i];
-        }
-      }
-      if (hydro) {
-        // Rates that depend on velocity (viscosity, du/dt, drho/dt) see v predicted to t + dt,
-        // not the half-step value (Springel 2005, Gadget-2, section 4): energy exchange between
-        // kinetic and internal energy is then time-centred. The closing kick starts again from
-        // the half-step velocity kept here.
-#pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) {
-          v_half.x[i] = v.x[i], v_half.y[i] = v.y[i], v_half.z[i] = v.z[i];
+        for (std::size_t i = 0; i < n; ++i) {  // kick, then drift
           v.x[i] += half * a.x[i];
           v.y[i] += half * a.y[i];
           v.z[i] += half * a.z[i];
+          x.x[i] += dt * v.x[i];
+          x.y[i] += dt * v.y[i];
+          x.z[i] += dt * v.z[i];
         }
-        hydro->constrain(store);
+        if (drift_extra.x) {
+#pragma omp parallel for schedule(static)
+          for (std::size_t i = 0; i < n; ++i) {
+            x.x[i] += dt * drift_extra.x[i];
+            x.y[i] += dt * drift_extra.y[i];
+            x.z[i] += dt * drift_extra.z[i];
+          }
+        }
+        if (domain.any_periodic()) {
+#pragma omp parallel for schedule(static)
+          for (std::size_t i = 0; i < n; ++i) {
+            x.x[i] = domain.wrap(x.x[i], 0);
+            x.y[i] = domain.wrap(x.y[i], 1);
+            x.z[i] = domain.wrap(x.z[i], 2);
+          }
+        }
+        for (auto& e : evolved) {
+          double* f = e.value;
+          const double* r = e.rate;
+          double* h = e.half.data();
+#pragma omp parallel for schedule(static)
+          for (std::size_t i = 0; i < n; ++i) {  // half kick, then the value predicted to t + dt
+            h[i] = f[i] + half * r[i];
+            f[i] = h[i] + half * r[i];
+          }
+        }
+        if (hydro) {
+          // Rates that depend on velocity (viscosity, du/dt, drho/dt) see v predicted to t + dt,
+          // not the half-step value (Springel 2005, Gadget-2, section 4): energy exchange between
+          // kinetic and internal energy is then time-centred. The closing kick starts again from
+          // the half-step velocity kept here.
+#pragma omp parallel for schedule(static)
+          for (std::size_t i = 0; i < n; ++i) {
+            v_half.x[i] = v.x[i], v_half.y[i] = v.y[i], v_half.z[i] = v.z[i];
+            v.x[i] += half * a.x[i];
+            v.y[i] += half * a.y[i];
+            v.z[i] += half * a.z[i];
+          }
+          hydro->constrain(store);
+        }
       }
+      const double t_new = vote.by == "end_time" ? end_time_
+                           : vote.by == "output" ? static_cast<double>(snapshot_tick_) * snapshot_every_
+                                                 : now.time + dt;
+      sdk::StepInfo next{now.step + 1, t_new, dt, {}};
+      sim_.compute_rates(next);
+      {
+        PhaseTimer timer(sim_.timings(), "integrate");
+        if (hydro) {
+#pragma omp parallel for schedule(static)
+          for (std::size_t i = 0; i < n; ++i) {  // closing kick from the half-step velocity
+            v.x[i] = v_half.x[i] + half * a.x[i];
+            v.y[i] = v_half.y[i] + half * a.y[i];
+            v.z[i] = v_half.z[i] + half * a.z[i];
+          }
+        } else {
+#pragma omp parallel for schedule(static)
+          for (std::size_t i = 0; i < n; ++i) {  // closing kick
+            v.x[i] += half * a.x[i];
+            v.y[i] += half * a.y[i];
+            v.z[i] += half * a.z[i];
+          }
+        }
+        for (auto& e : evolved) {
+          double* f = e.value;
+          const double* r = e.rate;
+          const double* h = e.half.data();
+#pragma omp parallel for schedule(static)
+          for (std::size_t i = 0; i < n; ++i) f[i] = h[i] + half * r[i];
+        }
+        if (damping_time_ > 0) {
+          const double keep = std::exp(-dt / damping_time_);
+#pragma omp parallel for schedule(static)
+          for (std::size_t i = 0; i < n; ++i) {
+            v.x[i] *= keep;
+            v.y[i] *= keep;
+            v.z[i] *= keep;
+          }
+        }
+        if (hydro) hydro->constrain(store);
+      }
+      now = next;
+      check_state(now);  // before the step's diagnostics, analyses, snapshot and checkpoint
+      const Totals totals = sim_.totals();
+      sim_.bus().publish(StepEnded{sim_, now, vote.by, totals, wall(), static_cast<std::int64_t>(n)});
     }
-    const double t_new = vote.by == "end_time" ? end_time_
-                         : vote.by == "output" ? static_cast<double>(snapshot_tick_) * snapshot_every_
-                                               : now.time + dt;
-    sdk::StepInfo next{now.step + 1, t_new, dt};
-    sim_.compute_rates(next);
-    {
-      PhaseTimer timer(sim_.timings(), "integrate");
-      if (hydro) {
-#pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) {  // closing kick from the half-step velocity
-          v.x[i] = v_half.x[i] + half * a.x[i];
-          v.y[i] = v_half.y[i] + half * a.y[i];
-          v.z[i] = v_half.z[i] + half * a.z[i];
-        }
-      } else {
-#pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) {  // closing kick
-          v.x[i] += half * a.x[i];
-          v.y[i] += half * a.y[i];
-          v.z[i] += half * a.z[i];
-        }
-      }
-      for (auto& e : evolved) {
-        double* f = e.value;
-        const double* r = e.rate;
-        const double* h = e.half.data();
-#pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) f[i] = h[i] + half * r[i];
-      }
-      if (damping_time_ > 0) {
-        const double keep = std::exp(-dt / damping_time_);
-#pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i) {
-          v.x[i] *= keep;
-          v.y[i] *= keep;
-          v.z[i] *= keep;
-        }
-      }
-      if (hydro) hydro->constrain(store);
-    }
-    now = next;
-    check_state(now);  // before the step's diagnostics, analyses, snapshot and checkpoint
-    const Totals totals = sim_.totals();
-    sim_.bus().publish(StepEnded{sim_, now, vote.by, totals,
-                                 std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count()});
     // Passes due at the end run before the last snapshot is written, so it carries their
     // fields (the bound flag); a pass's steady value may end the run here.
     reason = finished();
-    const std::string steady = run_analyses(now, false, !reason.empty(), true);
+    const std::string steady = run_analyses(now, false, !reason.empty(), true, previous_step);
     if (reason.empty() && !steady.empty()) {
       reason = steady;
       run_analyses(now, false, true, false);  // the end-of-run passes, on the state that stopped it
@@ -503,7 +543,8 @@ RunResult Scheduler::run_steps(const std::optional<fs::path>& restart, sdk::Step
       while (static_cast<double>(snapshot_tick_) * snapshot_every_ <= now.time) ++snapshot_tick_;
       write_snapshot(now);
     }
-    if (checkpoint_every_ > 0 && now.step % checkpoint_every_ == 0) write_checkpoint(now);
+    // Due when a multiple of checkpoint_every was reached (individual steps: at the block's end).
+    if (checkpoint_every_ > 0 && now.step / checkpoint_every_ > previous_step / checkpoint_every_) write_checkpoint(now);
   }
   if (!ended) run_analyses(now, false, true, false);  // a continued run that had nothing left to do
   write_snapshot(now);

@@ -359,9 +359,13 @@ void Simulation::setup_components() {
 
 void Simulation::compute_rates(const sdk::StepInfo& step) {
   const sdk::Vec3Span a = rate_fields_.get(store_).acceleration;
-  std::fill_n(a.x, a.n, 0.0);
-  std::fill_n(a.y, a.n, 0.0);
-  std::fill_n(a.z, a.n, 0.0);
+  if (step.all_active()) {
+    std::fill_n(a.x, a.n, 0.0);
+    std::fill_n(a.y, a.n, 0.0);
+    std::fill_n(a.z, a.n, 0.0);
+  } else {  // individual time steps: the others keep the accelerations of their last kick
+    for (const std::uint32_t i : step.active) a.x[i] = a.y[i] = a.z[i] = 0.0;
+  }
   if (gravity_) {
     PhaseTimer timer(timings_, "gravity");
     gravity_->compute(store_, step);

@@ -11,7 +11,9 @@
 namespace ejecta::io {
 
 namespace {
-const char* kHeader = "step,time,dt,e_kin,e_int,e_pot,e_tot,px,py,pz,lx,ly,lz,limited_by";
+// active: particles whose rates were computed in the step; bin_min, bin_max: the time bins in
+// use after it (individual steps; 0 with global steps).
+const char* kHeader = "step,time,dt,e_kin,e_int,e_pot,e_tot,px,py,pz,lx,ly,lz,limited_by,active,bin_min,bin_max";
 
 double wall_now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -28,7 +30,7 @@ DiagnosticsSink::DiagnosticsSink(core::Simulation& sim) : sim_(sim) {
     for (double v : {e.step.time, e.step.dt, t.e_kin, t.e_int, t.e_pot, t.e_tot(), t.p[0], t.p[1], t.p[2], t.l[0],
                      t.l[1], t.l[2]})
       row << ',' << core::format_real(v);
-    row << ',' << e.limited_by;
+    row << ',' << e.limited_by << ',' << e.active << ',' << e.bin_min << ',' << e.bin_max;
     rows_.push_back(row.str());
     last_row_step_ = e.step.step;
     analysis_rows_.emplace_back();

@@ -16,7 +16,10 @@ ManifestSink::ManifestSink(core::Simulation& sim, RunContext context) : sim_(sim
   sim_.bus().subscribe<core::RunStarted>([this](const core::RunStarted& e) {
     write(e.restarted ? "running (restarted)" : "running", nullptr);
   });
-  sim_.bus().subscribe<core::StepEnded>([this](const core::StepEnded& e) { last_ = e.step; });
+  sim_.bus().subscribe<core::StepEnded>([this](const core::StepEnded& e) {
+    last_ = e.step;
+    if (e.step.step > 0) particle_updates_ += e.active;
+  });
   sim_.bus().subscribe<core::RunEnded>([this](const core::RunEnded& e) { write(e.ok ? "finished" : "failed", &e); });
 }
 
@@ -69,6 +72,10 @@ void ManifestSink::write(const std::string& status, const core::RunEnded* end) c
   j["approximations"] = sim_.approximations();
   j["timings_s"] = sim_.timings();
   j["steps"] = last_.step;
+  j["timesteps"] = sim_.scenario().run.string("timesteps");
+  // Particles whose rates were computed, summed over this process's steps (a restarted run
+  // counts from its restart).
+  j["particle_updates"] = particle_updates_;
   if (end) {
     j["end"] = {{"step", end->step.step}, {"time", end->step.time}, {"reason", end->reason}};
   }

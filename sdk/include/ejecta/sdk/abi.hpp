@@ -18,7 +18,10 @@
 // SofteningOptions (softening_declarations() replaces add_softening_parameters); typed field
 // declarations (sdk::Field<T>, ParticleStore::get, FieldCache, GravityFields) and
 // Softening::fill from a span of smoothing lengths; ComponentInfo::check_scene (SceneChoices).
-#define EJECTA_ABI_MAJOR 6
+// 7.0: individual time steps: StepInfo names the active particles, Gravity and Hydro say
+// whether they compute for a subset (computes_subsets), TimestepCriterion::vote_each gives one
+// step per particle, Hydro::neighbours exposes the last lists (the time-bin limiter).
+#define EJECTA_ABI_MAJOR 7
 #define EJECTA_ABI_MINOR 0
 
 #define EJECTA_STR2_(x) #x

@@ -1,6 +1,7 @@
 #pragma once
 // The base of every component a plugin registers, and what a component is told at setup.
 #include <cstdint>
+#include <span>
 #include <string>
 
 #include "ejecta/sdk/domain.hpp"
@@ -28,6 +29,12 @@ struct StepInfo {
   std::int64_t step = 0;
   double time = 0.0;  // [s]
   double dt = 0.0;    // the step being taken, or the last one [s]
+  // With individual time steps (run.timesteps: individual), the particles whose rates are
+  // wanted at this time, ascending store indices: a Gravity or Hydro that computes_subsets()
+  // adds accelerations and writes rates for these only (the scheduler zeroes their
+  // accelerations alone; every other particle keeps what it has). Empty: every particle.
+  std::span<const std::uint32_t> active;
+  bool all_active() const { return active.empty(); }
 };
 
 class EJECTA_API Component {

@@ -61,6 +61,9 @@ class EJECTA_API Gravity : public Component {
   // The softening length in effect [m] (a length scale for timestep criteria; the smallest
   // one when it varies from particle to particle); 0 if not yet known (before setup()).
   virtual double softening_length() const = 0;
+  // True when compute() honours StepInfo::active (targets only the active particles, from
+  // sources at every particle's current position); run.timesteps: individual needs it.
+  virtual bool computes_subsets() const { return false; }
 };
 
 }  // namespace ejecta::sdk

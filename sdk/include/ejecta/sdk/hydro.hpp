@@ -19,6 +19,7 @@
 #include "ejecta/sdk/component.hpp"
 #include "ejecta/sdk/eos.hpp"
 #include "ejecta/sdk/kernel.hpp"
+#include "ejecta/sdk/neighbours.hpp"
 
 namespace ejecta::sdk {
 
@@ -53,6 +54,14 @@ class EJECTA_API Hydro : public Component {
   virtual double smoothing_length() const = 0;
   // A vec3 field the scheduler adds to the velocity when it drifts positions (XSPH); "" for none.
   virtual std::string drift_velocity() const { return {}; }
+  // True when compute() honours StepInfo::active: accelerations, rates and signal speeds are
+  // written for the active particles only, from every neighbour's current (predicted) state.
+  virtual bool computes_subsets() const { return false; }
+  // The symmetric neighbour lists of the last compute(), one row per particle it computed (in
+  // StepInfo::active order, or every particle), or nullptr. The time-bin limiter reads them:
+  // a particle's neighbours may not take steps more than four times longer than its own
+  // (Saitoh & Makino 2009).
+  virtual const NeighbourList* neighbours() const { return nullptr; }
 };
 
 // P and c_s of every particle through its material's EOS: one batch call per material (the

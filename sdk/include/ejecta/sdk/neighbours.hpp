@@ -44,6 +44,14 @@ class EJECTA_API NeighbourSearch {
   // i sees j exactly when j sees i): the gather list united with its transpose. Any cell size
   // works; cells near the typical radius are fastest.
   void symmetric(ConstVec3Span x, std::span<const double> radius, NeighbourList& out) const;
+  // The rows of symmetric() for the particles in `rows` only (ascending indices; individual
+  // time steps: the active ones): row k lists every j != rows[k] with |x_i - x_j| <
+  // max(radius[i], radius[j]), ascending, exactly as symmetric() would. For a small subset in
+  // open space each row is searched directly (cells are skipped unless they are within the
+  // row's radius or hold a particle whose radius reaches the row), so the cost follows the
+  // number of rows, not of particles; otherwise the full lists are built and the rows copied.
+  void symmetric(ConstVec3Span x, std::span<const double> radius, std::span<const std::uint32_t> rows,
+                 NeighbourList& out) const;
 
   double cell_size() const { return cell_; }
   std::size_t cells() const { return static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2]; }
@@ -66,6 +74,8 @@ class EJECTA_API NeighbourSearch {
   mutable NeighbourList gathered_;                         // symmetric(): the gather list
   mutable std::vector<std::int64_t> t_offset_, fill_;      // and its transpose
   mutable std::vector<std::uint32_t> t_index_;
+  mutable NeighbourList all_;                              // symmetric() over rows: the full lists
+  mutable std::vector<double> cell_reach_;                 // per cell: the largest radius in it
   std::size_t n_ = 0;
 };
 

@@ -30,6 +30,10 @@ struct StepEnded {
   std::string limited_by;   // the criterion that set dt
   const Totals& totals;
   double wall_seconds = 0;  // since the run started
+  // Particles whose rates were computed in the step (all of them with global steps), and the
+  // range of time bins in use after it (individual steps; 0 and 0 with global steps).
+  std::int64_t active = 0;
+  int bin_min = 0, bin_max = 0;
 };
 struct SnapshotDue {
   const Simulation& sim;

@@ -8,6 +8,7 @@
 // time, value and the last good snapshot, on a non-finite or non-physical value.
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,8 @@
 
 namespace ejecta::core {
 
+class TimeBins;
+
 struct RunResult {
   sdk::StepInfo last;
   std::string reason;  // "end_time", "max_steps" or "steady: <pass>.<value> ..."
@@ -25,6 +28,7 @@ struct RunResult {
 class Scheduler {
  public:
   explicit Scheduler(Simulation& sim);
+  ~Scheduler();
   // Runs from the initial conditions, or from `restart` (a checkpoint) when given. A failure
   // (sdk::RuntimeError: the guard, a criterion, a component) is published as RunEnded with
   // ok = false, so that the sinks flush and the manifest says why, and then rethrown.
@@ -48,7 +52,8 @@ class Scheduler {
   // Runs the passes due now: those of `at` start or end as flagged, and with `cadence` those
   // whose every_steps / every_time falls due. Returns the reason to stop ("" to go on) when a
   // pass's stop_when_steady value has been steady over its interval.
-  std::string run_analyses(const sdk::StepInfo& now, bool at_start, bool at_end, bool cadence);
+  std::string run_analyses(const sdk::StepInfo& now, bool at_start, bool at_end, bool cadence,
+                           std::int64_t previous_step = -1);
   // The per-step guard's view of the store: raw pointers, resolved once per run by bind_guard()
   // (the store's layout does not change inside run()), so check_state() allocates nothing.
   struct GuardFields {
@@ -72,6 +77,9 @@ class Scheduler {
 
   Simulation& sim_;
   io::RunContext context_;
+  bool individual_ = false;          // run.timesteps: individual
+  int bin_limit_ = 2;                // timestep.bin_limit
+  std::unique_ptr<TimeBins> bins_;   // its integrator (time_bins.hpp)
   double end_time_ = 0, snapshot_every_ = 0, dt_max_ = 0, dt_min_ = 0, damping_time_ = 0;
   std::int64_t max_steps_ = 0, checkpoint_every_ = 0;
   std::int64_t snapshot_index_ = 0;     // next snapshot file number

@@ -84,7 +84,8 @@ class Simulation {
   double impact_node_mass_ratio() const { return impact_node_mass_ratio_; }
   // Tells every component the store is ready (again): spans are resolved here.
   void setup_components();
-  // Zeroes the accelerations and gathers every physics component's rates.
+  // Zeroes the accelerations and gathers every physics component's rates (of the particles
+  // step.active names, when it names any: individual time steps).
   void compute_rates(const sdk::StepInfo& step);
   Totals totals() const;
   // The resolution length offered to timestep criteria: the smallest smoothing length with

@@ -74,6 +74,7 @@ class ProgressSink {
   core::Simulation& sim_;
   bool enabled_, tty_;
   double last_print_ = -1e300;
+  double start_time_ = -1;  // simulated time of the first step this process saw
 };
 
 // manifest.json at the start and the end: version, git revision, scenario, plugins and
@@ -92,6 +93,7 @@ class ManifestSink {
   RunContext ctx_;
   sdk::StepInfo last_;          // the last completed step (its number is the manifest's "steps")
   mutable bool ended_ = false;  // an end (finished or failed) is in manifest.json
+  std::int64_t particle_updates_ = 0;
 };
 
 struct Sinks {
