@@ -333,8 +333,9 @@ void OctreeGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& step
   for (std::int64_t gi = 0; gi < ngroups; ++gi) {
     const sdk::Octree::Group& group = groups_[static_cast<std::size_t>(gi)];
     const std::uint32_t first = group.first;
-    // With a subset active, the group's active members (tree order); the walk still uses the
-    // whole group's box, so each of them gets exactly the lists it would get with all active.
+    // With a subset active, the group's active members (tree order). The walk then serves
+    // their box alone: a few active particles in a group open fewer nodes than the whole group
+    // would, and every node accepted for their box passes the criteria for each of them.
     targets.clear();
     if (!all) {
       for (std::uint32_t p = first; p < first + group.count; ++p)
@@ -358,11 +359,26 @@ void OctreeGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& step
       gsoft = std::max(gsoft, support * eps_max_[g]);
       if (g == group.last_node) break;
     }
+    if (!all) {
+      const double* tp[3] = {tree_.x(), tree_.y(), tree_.z()};
+      gsoft = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        glo[k] = std::numeric_limits<double>::infinity();
+        ghi[k] = -glo[k];
+      }
+      for (const std::uint32_t p : targets) {
+        for (int k = 0; k < 3; ++k) {
+          glo[k] = std::min(glo[k], tp[k][p]);
+          ghi[k] = std::max(ghi[k], tp[k][p]);
+        }
+        gsoft = std::max(gsoft, support * eps_[p]);
+      }
+    }
     double amin = 0.0;
     if (relative) {
       amin = std::numeric_limits<double>::infinity();
-      for (std::uint32_t p = first; p < first + group.count; ++p) {
-        const std::uint32_t i = order[p];
+      for (std::uint32_t t = 0; t < count; ++t) {
+        const std::uint32_t i = order[all ? first + t : targets[t]];
         amin = std::min(amin, std::sqrt(grav.x[i] * grav.x[i] + grav.y[i] * grav.y[i] + grav.z[i] * grav.z[i]));
       }
     }

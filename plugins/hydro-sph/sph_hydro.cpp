@@ -28,7 +28,9 @@ constexpr double kTolerance = 1e-8;
 
 // Cells of the neighbour grid near the median search radius: the fastest choice when most
 // smoothing lengths are alike and a few (ejecta, shocked gas) differ.
-double typical_radius(std::vector<double> r) {
+// `r` is a scratch copy the caller keeps between steps (no fresh pages per step).
+double typical_radius(const std::vector<double>& radius, std::vector<double>& r) {
+  r.assign(radius.begin(), radius.end());
   std::erase(r, 0.0);
   if (r.empty()) return 1.0;
   auto mid = r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2);
@@ -215,7 +217,7 @@ void SphHydro::solve_smoothing_lengths(sdk::ParticleStore& store, std::span<cons
       pending += !done[i];
     }
     if (pending == 0) break;
-    search_.build(x, 0.5 * (round == 0 ? typical_radius(radius_) : rmax), domain_);
+    search_.build(x, 0.5 * (round == 0 ? typical_radius(radius_, scratch_) : rmax), domain_);
     search_.gather(x, radius_, list_);
     const bool periodic = domain_.any_periodic();
     kernel.dispatch([&](auto p) {
@@ -325,7 +327,7 @@ void SphHydro::compute(sdk::ParticleStore& store, const sdk::StepInfo& step) {
   radius_.resize(n);
   for (std::size_t i = 0; i < n; ++i) radius_[i] = kernel.support() * h[i];
   if (n == 0) return;
-  search_.build(x, 0.5 * typical_radius(radius_), domain_);
+  search_.build(x, 0.5 * typical_radius(radius_, scratch_), domain_);
   // Individual time steps: lists (and so rates) for the active particles only; their
   // neighbours enter with the state the scheduler predicted for them.
   if (step.all_active()) search_.symmetric(x, radius_, list_);

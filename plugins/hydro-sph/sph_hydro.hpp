@@ -80,7 +80,7 @@ class SphHydro final : public sdk::Hydro {
   sdk::NeighbourSearch search_;
   sdk::NeighbourList list_;
   std::vector<std::vector<double>> eos_scratch_;
-  std::vector<double> radius_;
+  std::vector<double> radius_, scratch_;
 };
 
 }  // namespace ejecta::plugins::sph

@@ -74,7 +74,10 @@ void NeighbourSearch::build(ConstVec3Span x, double cell_size, const Domain& dom
     }
   }
   const std::size_t ncell = cells();
-  std::vector<std::uint32_t> cell_of(n_);
+  // Scratch kept between builds: a build per step (per sub-step with individual time steps)
+  // would otherwise page in fresh arrays every time.
+  std::vector<std::uint32_t>& cell_of = cell_of_;
+  cell_of.resize(n_);
   const double* c[3] = {x.x, x.y, x.z};
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n_; ++i) {
@@ -89,7 +92,8 @@ void NeighbourSearch::build(ConstVec3Span x, double cell_size, const Domain& dom
   for (std::size_t i = 0; i < n_; ++i) ++cell_start_[cell_of[i] + 1];
   std::partial_sum(cell_start_.begin(), cell_start_.end(), cell_start_.begin());
   sorted_.resize(n_);
-  std::vector<std::int64_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  std::vector<std::int64_t>& fill = fill_;
+  fill.assign(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n_; ++i) sorted_[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
   sx_.resize(n_), sy_.resize(n_), sz_.resize(n_), rank_.resize(n_);
 #pragma omp parallel for schedule(static)
@@ -291,14 +295,27 @@ void NeighbourSearch::symmetric(ConstVec3Span x, std::span<const double> radius,
   if (x.n != n_ || radius.size() != n_)
     throw RuntimeError("NeighbourSearch: query over " + std::to_string(x.n) + " particles and " +
                        std::to_string(radius.size()) + " radii, but the grid was built for " + std::to_string(n_));
-  // Per cell, the largest radius of its particles; the farthest any particle reaches.
+  // Per cell, the largest radius of its particles, and per block of 4 x 4 x 4 cells the largest
+  // of those: a row looks as far as the largest radius anywhere, but skips whole blocks (then
+  // cells) that neither its own radius nor any radius inside them can bridge.
+  constexpr std::int64_t B = 4;
   const std::size_t ncell = cells();
   cell_reach_.assign(ncell, 0.0);
+  const std::int64_t bd[3] = {(dims_[0] + B - 1) / B, (dims_[1] + B - 1) / B, (dims_[2] + B - 1) / B};
+  block_reach_.assign(static_cast<std::size_t>(bd[0] * bd[1] * bd[2]), 0.0);
   double rmax = 0;
-  for (std::size_t c = 0; c < ncell; ++c)
-    for (std::int64_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s)
-      cell_reach_[c] = std::max(cell_reach_[c], radius[sorted_[static_cast<std::size_t>(s)]]);
-  for (double r : cell_reach_) rmax = std::max(rmax, r);
+  for (std::int64_t cz = 0; cz < dims_[2]; ++cz)
+    for (std::int64_t cy = 0; cy < dims_[1]; ++cy)
+      for (std::int64_t cx = 0; cx < dims_[0]; ++cx) {
+        const auto c = static_cast<std::size_t>(cx + dims_[0] * (cy + dims_[1] * cz));
+        double r = 0;
+        for (std::int64_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s)
+          r = std::max(r, radius[sorted_[static_cast<std::size_t>(s)]]);
+        cell_reach_[c] = r;
+        double& b = block_reach_[static_cast<std::size_t>(cx / B + bd[0] * (cy / B + bd[1] * (cz / B)))];
+        b = std::max(b, r);
+        rmax = std::max(rmax, r);
+      }
   const int max_threads = omp_get_max_threads();
   auto& local = local_;
   if (local.size() < static_cast<std::size_t>(max_threads)) local.resize(static_cast<std::size_t>(max_threads));
@@ -326,29 +343,40 @@ void NeighbourSearch::symmetric(ConstVec3Span x, std::span<const double> radius,
         hi[a] = std::min<std::int64_t>(dims_[a] - 1,
                                        static_cast<std::int64_t>(std::floor((p[a] + reach - origin_[a]) / width_[a])));
       }
-      // Distance along one axis from the row's particle to cell c's slab (0 inside it).
-      auto gap = [&](std::int64_t c, int a) {
-        const double l = origin_[a] + static_cast<double>(c) * width_[a], u = l + width_[a];
+      // Distance along axis a from the row's particle to the slab of cells c0 .. c1 (0 inside).
+      auto gap = [&](std::int64_t c0, std::int64_t c1, int a) {
+        const double l = origin_[a] + static_cast<double>(c0) * width_[a];
+        const double u = origin_[a] + static_cast<double>(c1 + 1) * width_[a];
         return std::max({0.0, l - p[a], p[a] - u});
       };
-      for (std::int64_t oz = lo[2]; oz <= hi[2]; ++oz) {
-        const double gz = gap(oz, 2);
-        for (std::int64_t oy = lo[1]; oy <= hi[1]; ++oy) {
-          const double gy = gap(oy, 1), gyz = gy * gy + gz * gz;
-          const std::int64_t row = dims_[0] * (oy + dims_[1] * oz);
-          for (std::int64_t ox = lo[0]; ox <= hi[0]; ++ox) {
-            const std::int64_t cell = ox + row;
-            const double gx = gap(ox, 0), r = std::max(ri, cell_reach_[static_cast<std::size_t>(cell)]);
-            if (gx * gx + gyz >= r * r) continue;  // nothing in the cell can be a neighbour
-            for (std::int64_t s = cell_start_[cell]; s < cell_start_[cell + 1]; ++s) {
-              const std::uint32_t j = sorted_[static_cast<std::size_t>(s)];
-              const double dx = sx_[s] - p[0], dy = sy_[s] - p[1], dz = sz_[s] - p[2];
-              const double rr = std::max(ri, radius[j]);
-              if (dx * dx + dy * dy + dz * dz < rr * rr && j != i) buf.push_back(j);
+      for (std::int64_t bz = lo[2] / B; bz <= hi[2] / B; ++bz)
+        for (std::int64_t by = lo[1] / B; by <= hi[1] / B; ++by)
+          for (std::int64_t bx = lo[0] / B; bx <= hi[0] / B; ++bx) {
+            const std::int64_t c0[3] = {std::max(lo[0], bx * B), std::max(lo[1], by * B), std::max(lo[2], bz * B)};
+            const std::int64_t c1[3] = {std::min(hi[0], bx * B + B - 1), std::min(hi[1], by * B + B - 1),
+                                        std::min(hi[2], bz * B + B - 1)};
+            const double gb[3] = {gap(c0[0], c1[0], 0), gap(c0[1], c1[1], 1), gap(c0[2], c1[2], 2)};
+            const double rb = std::max(ri, block_reach_[static_cast<std::size_t>(bx + bd[0] * (by + bd[1] * bz))]);
+            if (gb[0] * gb[0] + gb[1] * gb[1] + gb[2] * gb[2] >= rb * rb) continue;  // nothing here can be a neighbour
+            for (std::int64_t oz = c0[2]; oz <= c1[2]; ++oz) {
+              const double gz = gap(oz, oz, 2);
+              for (std::int64_t oy = c0[1]; oy <= c1[1]; ++oy) {
+                const double gy = gap(oy, oy, 1), gyz = gy * gy + gz * gz;
+                const std::int64_t row = dims_[0] * (oy + dims_[1] * oz);
+                for (std::int64_t ox = c0[0]; ox <= c1[0]; ++ox) {
+                  const std::int64_t cell = ox + row;
+                  const double gx = gap(ox, ox, 0), r = std::max(ri, cell_reach_[static_cast<std::size_t>(cell)]);
+                  if (gx * gx + gyz >= r * r) continue;
+                  for (std::int64_t s = cell_start_[cell]; s < cell_start_[cell + 1]; ++s) {
+                    const std::uint32_t j = sorted_[static_cast<std::size_t>(s)];
+                    const double dx = sx_[s] - p[0], dy = sy_[s] - p[1], dz = sz_[s] - p[2];
+                    const double rr = std::max(ri, radius[j]);
+                    if (dx * dx + dy * dy + dz * dz < rr * rr && j != i) buf.push_back(j);
+                  }
+                }
+              }
             }
           }
-        }
-      }
       std::sort(buf.begin() + static_cast<std::ptrdiff_t>(first), buf.end());
       out.offset[k + 1] = static_cast<std::int64_t>(buf.size() - first);
     }

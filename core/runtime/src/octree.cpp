@@ -19,10 +19,12 @@ constexpr int kMaxLevel = core::morton::bits_per_axis;  // 21 splits exhaust the
 // for every key is skipped (the top byte holds only 7 key bits, the low bytes often nothing
 // useful for small N). O(N) per pass, no comparisons: ~3 ms for 2e5 particles, where
 // std::stable_sort takes ~15.
-void radix_sort(std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>& index) {
+// keys2 and index2 are scratch, kept by the caller between sorts (a tree is built every step).
+void radix_sort(std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>& index, std::vector<std::uint64_t>& keys2,
+                std::vector<std::uint32_t>& index2) {
   const std::size_t n = keys.size();
-  std::vector<std::uint64_t> keys2(n);
-  std::vector<std::uint32_t> index2(n);
+  keys2.resize(n);
+  index2.resize(n);
   for (int pass = 0; pass < 8; ++pass) {
     const int shift = 8 * pass;
     std::array<std::size_t, 257> start{};
@@ -102,7 +104,7 @@ void Octree::build(ConstVec3Span x, int leaf_size) {
     keys_[i] = key;
     order_[i] = static_cast<std::uint32_t>(i);
   }
-  radix_sort(keys_, order_);
+  radix_sort(keys_, order_, keys_scratch_, order_scratch_);
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) rank_[order_[k]] = static_cast<std::uint32_t>(k);
 

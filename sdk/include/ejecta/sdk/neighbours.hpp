@@ -69,6 +69,7 @@ class EJECTA_API NeighbourSearch {
   std::vector<std::uint32_t> sorted_;     // particle indices by cell
   std::vector<double> sx_, sy_, sz_;      // their positions, in the same (cell) order
   std::vector<std::uint32_t> rank_;       // particle index -> place in sorted_
+  std::vector<std::uint32_t> cell_of_;    // build() scratch: each particle's cell
   // Scratch kept between queries (so one object serves one query at a time).
   mutable std::vector<std::vector<std::uint32_t>> local_;  // per-thread query buffers
   mutable NeighbourList gathered_;                         // symmetric(): the gather list
@@ -76,6 +77,7 @@ class EJECTA_API NeighbourSearch {
   mutable std::vector<std::uint32_t> t_index_;
   mutable NeighbourList all_;                              // symmetric() over rows: the full lists
   mutable std::vector<double> cell_reach_;                 // per cell: the largest radius in it
+  mutable std::vector<double> block_reach_;                // per 4x4x4 block of cells: the same
   std::size_t n_ = 0;
 };
 

@@ -76,6 +76,8 @@ class EJECTA_API Octree {
 
   int leaf_size_ = 8;
   std::vector<std::uint64_t> keys_;  // sorted
+  std::vector<std::uint64_t> keys_scratch_;   // the radix sort's other buffers, kept between builds
+  std::vector<std::uint32_t> order_scratch_;
   std::vector<std::uint32_t> order_, rank_;
   std::vector<double> sx_, sy_, sz_;
   std::vector<std::uint32_t> first_, count_, next_;
