@@ -235,6 +235,10 @@ void NeighbourSearch::gather(ConstVec3Span x, std::span<const double> radius, Ne
 // |x_i - x_j| < radius[i] (gathered) or < radius[j] (i is in j's gather list). Cells need not
 // be as wide as the largest radius, so a few large smoothing lengths do not slow everyone down.
 void NeighbourSearch::symmetric(ConstVec3Span x, std::span<const double> radius, NeighbourList& out) const {
+  if (!domain_.any_periodic()) {
+    search_rows(x, radius, nullptr, n_, out);
+    return;
+  }
   NeighbourList& g = gathered_;  // buffers kept between calls
   query(x, radius, g);
   const std::size_t n = g.size();
@@ -280,8 +284,8 @@ void NeighbourSearch::symmetric(ConstVec3Span x, std::span<const double> radius,
 void NeighbourSearch::symmetric(ConstVec3Span x, std::span<const double> radius,
                                 std::span<const std::uint32_t> rows, NeighbourList& out) const {
   const std::size_t nr = rows.size();
-  // A large share of rows, or a periodic box: the full lists, then the rows copied out.
-  if (domain_.any_periodic() || 8 * nr > n_) {
+  // A periodic box: the full lists, then the rows copied out.
+  if (domain_.any_periodic()) {
     symmetric(x, radius, all_);
     out.offset.assign(nr + 1, 0);
     for (std::size_t k = 0; k < nr; ++k) out.offset[k + 1] = out.offset[k] + all_.offset[rows[k] + 1] - all_.offset[rows[k]];
@@ -292,6 +296,14 @@ void NeighbourSearch::symmetric(ConstVec3Span x, std::span<const double> radius,
                 out.index.begin() + out.offset[k]);
     return;
   }
+  search_rows(x, radius, rows.data(), nr, out);
+}
+
+// Open space: each row searched directly for every j with |x_i - x_j| < max(r_i, r_j), out to
+// the largest radius anywhere, skipping blocks of cells (then cells) that neither r_i nor any
+// radius inside them can bridge. One pass, no transpose and no merge.
+void NeighbourSearch::search_rows(ConstVec3Span x, std::span<const double> radius, const std::uint32_t* rows,
+                                  std::size_t nr, NeighbourList& out) const {
   if (x.n != n_ || radius.size() != n_)
     throw RuntimeError("NeighbourSearch: query over " + std::to_string(x.n) + " particles and " +
                        std::to_string(radius.size()) + " radii, but the grid was built for " + std::to_string(n_));
@@ -333,7 +345,7 @@ void NeighbourSearch::symmetric(ConstVec3Span x, std::span<const double> radius,
     auto& buf = local[static_cast<std::size_t>(t)];
     buf.clear();
     for (std::size_t k = lo_k; k < hi_k; ++k) {
-      const std::uint32_t i = rows[k];
+      const std::uint32_t i = rows ? rows[k] : static_cast<std::uint32_t>(k);
       const std::size_t first = buf.size();
       const double ri = radius[i], reach = std::max(ri, rmax);
       const double p[3] = {x.x[i], x.y[i], x.z[i]};

@@ -41,15 +41,18 @@ class EJECTA_API NeighbourSearch {
   // All j != i with |x_i - x_j| < radius[i] (a gather search: density by summation).
   void gather(ConstVec3Span x, std::span<const double> radius, NeighbourList& out) const;
   // All j != i with |x_i - x_j| < max(radius[i], radius[j]) (symmetric: SPH forces, so that
-  // i sees j exactly when j sees i): the gather list united with its transpose. Any cell size
+  // i sees j exactly when j sees i). In open space each row is searched in one pass out to the
+  // largest radius, skipping blocks of cells that neither radius[i] nor any radius inside them
+  // can bridge; in a periodic box, the gather list united with its transpose. Any cell size
   // works; cells near the typical radius are fastest.
   void symmetric(ConstVec3Span x, std::span<const double> radius, NeighbourList& out) const;
   // The rows of symmetric() for the particles in `rows` only (ascending indices; individual
   // time steps: the active ones): row k lists every j != rows[k] with |x_i - x_j| <
-  // max(radius[i], radius[j]), ascending, exactly as symmetric() would. For a small subset in
+  // max(radius[i], radius[j]), ascending, exactly as symmetric() would. In
   // open space each row is searched directly (cells are skipped unless they are within the
   // row's radius or hold a particle whose radius reaches the row), so the cost follows the
-  // number of rows, not of particles; otherwise the full lists are built and the rows copied.
+  // number of rows, not of particles; in a periodic box the full lists are built and the rows
+  // copied.
   void symmetric(ConstVec3Span x, std::span<const double> radius, std::span<const std::uint32_t> rows,
                  NeighbourList& out) const;
 
@@ -58,6 +61,9 @@ class EJECTA_API NeighbourSearch {
 
  private:
   void query(ConstVec3Span x, std::span<const double> radius, NeighbourList& out) const;
+  // The symmetric rows of rows[0..nr) (nullptr: every particle) in open space.
+  void search_rows(ConstVec3Span x, std::span<const double> radius, const std::uint32_t* rows, std::size_t nr,
+                   NeighbourList& out) const;
   template <bool Periodic>
   void scan(std::span<const double> radius, NeighbourList& out) const;
   double origin_[3] = {0, 0, 0};
