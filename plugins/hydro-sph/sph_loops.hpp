@@ -85,7 +85,7 @@ template <int P, bool Periodic>
 void balsara_factors(const sdk::KernelTable& kernel, const sdk::Domain& dom, const sdk::NeighbourList& list,
                      const SphArrays& a, double* divv, double* balsara) {
   const std::size_t rows = list.size();
-#pragma omp parallel for schedule(dynamic, 128)
+#pragma omp parallel for schedule(dynamic, 128) if (rows >= 256)
   for (std::size_t k = 0; k < rows; ++k) {
     const std::size_t i = a.row(k);
     const double inv_hi = 1.0 / a.h[i], inv_hi4 = inv_hi * inv_hi * inv_hi * inv_hi;
@@ -121,7 +121,7 @@ void forces(const sdk::KernelTable& kernel, const sdk::Domain& dom, const sdk::N
   const bool visc_switch = a.balsara != nullptr;
   const bool xsph = a.xsph_x != nullptr;
   const std::size_t rows = list.size();
-#pragma omp parallel for schedule(dynamic, 128)
+#pragma omp parallel for schedule(dynamic, 128) if (rows >= 256)
   for (std::size_t r = 0; r < rows; ++r) {
     const std::size_t i = a.row(r);
     const double xi = a.x[i], yi = a.y[i], zi = a.z[i];

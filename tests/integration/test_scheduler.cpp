@@ -98,6 +98,38 @@ TEST(Scheduler, ACriterionVotingZeroStopsTheRunNamingIt) {
   EXPECT_TRUE(fs::exists(dir / "out" / "snapshot_0000.h5")) << "the last good snapshot is kept";
 }
 
+TEST(Scheduler, IndividualStepsReportABadVoteTheSameWay) {
+  const fs::path dir = scratch_dir();
+  const std::string yaml = std::string(kAtRest) + "plugin_paths: [" + EJECTA_TEST_PLUGIN_DIR + "/test-good]\n";
+  auto r = run_scenario(dir, yaml, {"--set", "timestep.test-constant.dt=0", "--set", "run.timesteps=individual"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("timestep criterion 'test-constant' voted dt = 0 at step 0 (t = 0 s): a step must be positive"),
+            std::string::npos)
+      << r.err;
+  r = run_scenario(scratch_dir(), yaml, {"--set", "timestep.test-constant.dt=1e-20", "--set", "run.timesteps=individual"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("timestep 1e-20 s from 'test-constant' at step 0 (t = 0 s) is below timestep.dt_min_fraction"),
+            std::string::npos)
+      << r.err;
+}
+
+TEST(Scheduler, IndividualStepsRefuseAComponentThatComputesOnlyForEveryone) {
+  // A gravity that cannot compute for a subset of the particles (computes_subsets() false)
+  // would give inactive particles forces twice: the run is refused before anything is written.
+  const fs::path dir = scratch_dir();
+  const std::string yaml = std::string(kAtRest) + "plugin_paths: [" + EJECTA_TEST_PLUGIN_DIR + "/test-good]\n" +
+                           "physics:\n  gravity: {solver: test-none}\n";
+  const auto ok = run_scenario(dir, yaml);
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  const fs::path other = scratch_dir();
+  const auto r = run_scenario(other, yaml, {"--set", "run.timesteps=individual"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("run.timesteps: individual: gravity.test-none computes rates for every particle at once"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(other / "out" / "snapshot_0000.h5"));
+}
+
 TEST(Scheduler, AStepFarBelowEndTimeIsRefused) {
   const fs::path dir = scratch_dir();
   const std::string yaml = std::string(kAtRest) + "plugin_paths: [" + EJECTA_TEST_PLUGIN_DIR + "/test-good]\n";

@@ -334,7 +334,7 @@ void NeighbourSearch::search_rows(ConstVec3Span x, std::span<const double> radiu
   std::vector<std::size_t> block(static_cast<std::size_t>(max_threads) + 1, nr);
   out.offset.assign(nr + 1, 0);
   int used = 1;
-#pragma omp parallel
+#pragma omp parallel if (nr >= 256)  // a few active rows: no fork and join
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
 #pragma omp single

@@ -1,6 +1,7 @@
 #include "time_bins.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "ejecta/sdk/error.hpp"
@@ -13,6 +14,10 @@ namespace field = sdk::field;
 namespace {
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr std::int64_t kEnd = std::int64_t{1} << TimeBins::kMaxBin;  // the block's last tick
+// Loops over fewer particles than this run on one thread: a sub-step may kick a handful of
+// particles, and a fork and join costs more than the loop (libgomp's spinning took 60 % of a
+// small impact's time).
+constexpr std::size_t kThreaded = 4096;
 }  // namespace
 
 TimeBins::TimeBins(Simulation& sim) : sim_(sim) {}
@@ -39,6 +44,7 @@ void TimeBins::bind() {
 }
 
 std::string TimeBins::vote(const sdk::StepInfo& now, std::span<const std::uint32_t> active) {
+  PhaseTimer timer(sim_.timings(), "timestep");
   if (active.empty()) std::fill(dt_.begin(), dt_.end(), inf);
   else
     for (const std::uint32_t i : active) dt_[i] = inf;
@@ -85,7 +91,7 @@ double TimeBins::block_length(double longest) const {
   for (const double delta : candidates) {
     if (!(delta > 0)) continue;
     double cost = 0;
-#pragma omp parallel for schedule(static) reduction(+ : cost)
+#pragma omp parallel for schedule(static) reduction(+ : cost) if (n_ >= kThreaded)
     for (std::size_t i = 0; i < n_; ++i) {
       int e = 0;
       const double m = std::frexp(delta / dt_[i], &e);  // delta / dt = m 2^e, m in [0.5, 1)
@@ -141,7 +147,7 @@ sdk::StepInfo TimeBins::run_block(const sdk::StepInfo& now, const Limits& limits
     vh[2][i] = v_.z[i] + half * a_.z[i];
     for (auto& e : evolved_) e.half[i] = e.value[i] + half * e.rate[i];
   };
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n_ >= kThreaded)
   for (std::size_t i = 0; i < n; ++i) {
     bin_[i] = static_cast<std::int8_t>(bin_for(dt_[i]));
     begin_[i] = 0;
@@ -151,12 +157,18 @@ sdk::StepInfo TimeBins::run_block(const sdk::StepInfo& now, const Limits& limits
 
   std::int64_t T = 0, step = now.step;
   while (true) {
+    auto started = std::chrono::steady_clock::now();  // the drift, predictions and kicks: "integrate"
+    auto integrated = [&] {
+      const auto now_ = std::chrono::steady_clock::now();
+      sim_.timings()["integrate"] += std::chrono::duration<double>(now_ - started).count();
+      started = now_;
+    };
     std::int64_t next = kEnd;
-#pragma omp parallel for schedule(static) reduction(min : next)
+#pragma omp parallel for schedule(static) reduction(min : next) if (n_ >= kThreaded)
     for (std::size_t i = 0; i < n; ++i) next = std::min(next, end_[i]);
     const double ds = static_cast<double>(next - T) * tick_;
     // Drift every particle; predict the velocity and evolved scalars the rates will see.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n_ >= kThreaded)
     for (std::size_t i = 0; i < n; ++i) {
       x_.x[i] += ds * vh[0][i];
       x_.y[i] += ds * vh[1][i];
@@ -175,7 +187,7 @@ sdk::StepInfo TimeBins::run_block(const sdk::StepInfo& now, const Limits& limits
     }
     const sdk::Domain& domain = sim_.scene().domain;
     if (domain.any_periodic()) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n_ >= kThreaded)
       for (std::size_t i = 0; i < n; ++i) {
         x_.x[i] = domain.wrap(x_.x[i], 0);
         x_.y[i] = domain.wrap(x_.y[i], 1);
@@ -189,10 +201,12 @@ sdk::StepInfo TimeBins::run_block(const sdk::StepInfo& now, const Limits& limits
     const bool all = active_.size() == n;
     sdk::StepInfo at{step + 1, time_at(next), ds, {}};
     if (!all) at.active = active_;
+    integrated();
     sim_.compute_rates(at);
+    started = std::chrono::steady_clock::now();
     // Closing half kick of the active particles with their new rates.
     const double keep_rate = limits.damping_time > 0 ? 1.0 / limits.damping_time : 0.0;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (active_.size() >= kThreaded)
     for (std::size_t k = 0; k < active_.size(); ++k) {
       const std::size_t i = active_[k];
       const double L = static_cast<double>(end_[i] - begin_[i]) * tick_, half = 0.5 * L;
@@ -206,6 +220,7 @@ sdk::StepInfo TimeBins::run_block(const sdk::StepInfo& now, const Limits& limits
       }
     }
     if (hydro) hydro->constrain(sim_.store());
+    integrated();
     T = next;
     step = at.step;
     SubStep sub{at, by, static_cast<std::int64_t>(active_.size()), 0, 0, T == kEnd};
@@ -232,7 +247,8 @@ sdk::StepInfo TimeBins::run_block(const sdk::StepInfo& now, const Limits& limits
       bin_[i] = static_cast<std::int8_t>(b);
     }
     limit(T, limits.bin_limit);
-#pragma omp parallel for schedule(static)
+    started = std::chrono::steady_clock::now();
+#pragma omp parallel for schedule(static) if (active_.size() >= kThreaded)
     for (std::size_t k = 0; k < active_.size(); ++k) {
       const std::size_t i = active_[k];
       begin_[i] = T;
@@ -242,18 +258,20 @@ sdk::StepInfo TimeBins::run_block(const sdk::StepInfo& now, const Limits& limits
     int lo = kMaxBin, hi = 0;
     for (std::size_t i = 0; i < n; ++i) lo = std::min<int>(lo, bin_[i]), hi = std::max<int>(hi, bin_[i]);
     sub.bin_min = lo, sub.bin_max = hi;
+    integrated();
     after(sub);
   }
 }
 
 void TimeBins::limit(std::int64_t T, int gap) {
+  PhaseTimer timer(sim_.timings(), "timestep");
   sdk::Hydro* hydro = sim_.hydro();
   const sdk::NeighbourList* list = hydro ? hydro->neighbours() : nullptr;
   if (!list || list->size() != active_.size()) return;
   // A particle choosing a step: no more than `gap` bins below any neighbour's (active
   // neighbours count with the bins they have just chosen).
   const std::size_t na = active_.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (active_.size() >= kThreaded)
   for (std::size_t k = 0; k < na; ++k) {
     const std::uint32_t i = active_[k];
     int b = bin_[i];

@@ -1,6 +1,7 @@
-// A well-formed test plugin registering components of two kinds: a timestep criterion that
-// votes a constant step (any value, even 0, to test the scheduler's refusal) and an analysis
-// pass that counts its calls (to test cadences).
+// A well-formed test plugin registering components of three kinds: a timestep criterion that
+// votes a constant step (any value, even 0, to test the scheduler's refusal), an analysis
+// pass that counts its calls (to test cadences), and a gravity that adds nothing and cannot
+// compute for a subset of the particles (to test the refusal of individual time steps).
 #include <ejecta/sdk/sdk.hpp>
 
 namespace {
@@ -29,6 +30,14 @@ class CountCalls final : public Analysis {
   int calls_ = 0;
 };
 
+class NoGravity final : public Gravity {
+ public:
+  void bind(const GravityBindings&) override {}
+  void declare_fields(ParticleStore& store) override { GravityFields::declare(store); }
+  void compute(ParticleStore&, const StepInfo&) override {}
+  double softening_length() const override { return 0.0; }
+};
+
 void register_all(Registrar& r) {
   ParameterSchema step;
   step.real("dt", dim::time, "The step to vote for").required();
@@ -36,6 +45,8 @@ void register_all(Registrar& r) {
                            [](const Parameters& p) { return std::make_unique<ConstantStep>(p.real("dt")); });
   r.add<Analysis>("test-count", "1.0.0", "Counts its calls (test plugin)", ParameterSchema{},
                   [](const Parameters&) { return std::make_unique<CountCalls>(); });
+  r.add<Gravity>("test-none", "1.0.0", "Adds no gravity, for every particle at once (test plugin)", ParameterSchema{},
+                 [](const Parameters&) { return std::make_unique<NoGravity>(); });
 }
 }  // namespace
 
