@@ -38,6 +38,44 @@ Box bounding_box(ConstVec3Span x) {
 
 using core::morton::spread3;
 
+// Rows 0 .. rows - 1 of `out`, filled in parallel: each thread takes a contiguous block of rows
+// and appends their entries to a buffer of its own (kept between calls in `local`: reallocating,
+// and page-faulting, ~n x 64 entries per query cost a quarter of the search time); the blocks
+// are then copied into place in row order, so the lists are the same for any thread count.
+// row(k, buf) appends row k's entries to buf.
+template <class Row>
+void fill_rows(std::size_t rows, std::vector<std::vector<std::uint32_t>>& local, NeighbourList& out, bool threaded,
+               const Row& row) {
+  const int max_threads = omp_get_max_threads();
+  if (local.size() < static_cast<std::size_t>(max_threads)) local.resize(static_cast<std::size_t>(max_threads));
+  std::vector<std::size_t> block(static_cast<std::size_t>(max_threads) + 1, rows);
+  out.offset.assign(rows + 1, 0);
+  int used = 1;
+#pragma omp parallel if (threaded)
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+#pragma omp single
+    used = nt;
+    const std::size_t lo = rows * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
+    const std::size_t hi = rows * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
+    block[static_cast<std::size_t>(t)] = lo;
+    auto& buf = local[static_cast<std::size_t>(t)];
+    buf.clear();
+    for (std::size_t k = lo; k < hi; ++k) {
+      const std::size_t first = buf.size();
+      row(k, buf);
+      out.offset[k + 1] = static_cast<std::int64_t>(buf.size() - first);
+    }
+  }
+  block[static_cast<std::size_t>(used)] = rows;
+  std::partial_sum(out.offset.begin(), out.offset.end(), out.offset.begin());
+  out.index.resize(static_cast<std::size_t>(out.offset.back()));
+#pragma omp parallel for schedule(static, 1) if (threaded)
+  for (int t = 0; t < used; ++t)
+    std::copy(local[static_cast<std::size_t>(t)].begin(), local[static_cast<std::size_t>(t)].end(),
+              out.index.begin() + out.offset[block[static_cast<std::size_t>(t)]]);
+}
+
 }  // namespace
 
 void NeighbourSearch::build(ConstVec3Span x, double cell_size, const Domain& domain) {
@@ -121,30 +159,12 @@ void NeighbourSearch::query(ConstVec3Span x, std::span<const double> radius, Nei
   else scan<false>(radius, out);
 }
 
-// One pass: each thread takes a contiguous block of particles and appends their neighbours to
-// a buffer of its own; the blocks are then copied into place in particle order, so the lists
-// are the same for any thread count. Candidates are read from the coordinates copied in cell
-// order at build time (contiguous within a cell), not through the particle index.
+// One pass, one row per particle (fill_rows: the same lists for any thread count). Candidates
+// are read from the coordinates copied in cell order at build time (contiguous within a cell),
+// not through the particle index.
 template <bool Periodic>
 void NeighbourSearch::scan(std::span<const double> radius, NeighbourList& out) const {
-  const int max_threads = omp_get_max_threads();
-  // Kept between calls: reallocating (and page-faulting) ~n x 64 entries per query cost a
-  // quarter of the search time.
-  auto& local = local_;
-  if (local.size() < static_cast<std::size_t>(max_threads)) local.resize(static_cast<std::size_t>(max_threads));
-  std::vector<std::size_t> block(static_cast<std::size_t>(max_threads) + 1, n_);
-  int used = 1;
-#pragma omp parallel
-  {
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-#pragma omp single
-    used = nt;
-    const std::size_t lo_i = n_ * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
-    const std::size_t hi_i = n_ * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
-    block[static_cast<std::size_t>(t)] = lo_i;
-    auto& buf = local[static_cast<std::size_t>(t)];
-    buf.clear();
-    for (std::size_t i = lo_i; i < hi_i; ++i) {
+  fill_rows(n_, local_, out, true, [&](std::size_t i, std::vector<std::uint32_t>& buf) {
       const std::size_t first = buf.size();
       const double reach = radius[i];
       if (reach > 0) {  // a zero radius gathers nothing (particles left out of a query)
@@ -215,16 +235,7 @@ void NeighbourSearch::scan(std::span<const double> radius, NeighbourList& out) c
         }
         std::sort(buf.begin() + static_cast<std::ptrdiff_t>(first), buf.end());
       }
-      out.offset[i + 1] = static_cast<std::int64_t>(buf.size() - first);
-    }
-  }
-  block[static_cast<std::size_t>(used)] = n_;
-  std::partial_sum(out.offset.begin(), out.offset.end(), out.offset.begin());
-  out.index.resize(static_cast<std::size_t>(out.offset.back()));
-#pragma omp parallel for schedule(static, 1)
-  for (int t = 0; t < used; ++t)
-    std::copy(local[static_cast<std::size_t>(t)].begin(), local[static_cast<std::size_t>(t)].end(),
-              out.index.begin() + out.offset[block[static_cast<std::size_t>(t)]]);
+  });
 }
 
 void NeighbourSearch::gather(ConstVec3Span x, std::span<const double> radius, NeighbourList& out) const {
@@ -328,23 +339,7 @@ void NeighbourSearch::search_rows(ConstVec3Span x, std::span<const double> radiu
         b = std::max(b, r);
         rmax = std::max(rmax, r);
       }
-  const int max_threads = omp_get_max_threads();
-  auto& local = local_;
-  if (local.size() < static_cast<std::size_t>(max_threads)) local.resize(static_cast<std::size_t>(max_threads));
-  std::vector<std::size_t> block(static_cast<std::size_t>(max_threads) + 1, nr);
-  out.offset.assign(nr + 1, 0);
-  int used = 1;
-#pragma omp parallel if (nr >= 256)  // a few active rows: no fork and join
-  {
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-#pragma omp single
-    used = nt;
-    const std::size_t lo_k = nr * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
-    const std::size_t hi_k = nr * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
-    block[static_cast<std::size_t>(t)] = lo_k;
-    auto& buf = local[static_cast<std::size_t>(t)];
-    buf.clear();
-    for (std::size_t k = lo_k; k < hi_k; ++k) {
+  fill_rows(nr, local_, out, nr >= 256, [&](std::size_t k, std::vector<std::uint32_t>& buf) {  // few rows: one thread
       const std::uint32_t i = rows ? rows[k] : static_cast<std::uint32_t>(k);
       const std::size_t first = buf.size();
       const double ri = radius[i], reach = std::max(ri, rmax);
@@ -390,16 +385,7 @@ void NeighbourSearch::search_rows(ConstVec3Span x, std::span<const double> radiu
             }
           }
       std::sort(buf.begin() + static_cast<std::ptrdiff_t>(first), buf.end());
-      out.offset[k + 1] = static_cast<std::int64_t>(buf.size() - first);
-    }
-  }
-  block[static_cast<std::size_t>(used)] = nr;
-  std::partial_sum(out.offset.begin(), out.offset.end(), out.offset.begin());
-  out.index.resize(static_cast<std::size_t>(out.offset.back()));
-#pragma omp parallel for schedule(static, 1)
-  for (int t = 0; t < used; ++t)
-    std::copy(local[static_cast<std::size_t>(t)].begin(), local[static_cast<std::size_t>(t)].end(),
-              out.index.begin() + out.offset[block[static_cast<std::size_t>(t)]]);
+  });
 }
 
 std::vector<std::uint64_t> morton_keys(ConstVec3Span x) {
