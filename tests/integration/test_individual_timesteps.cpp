@@ -123,25 +123,27 @@ TEST(IndividualTimesteps, ManyBinsComputeFewerRatesAndStayIndependentOfThreads) 
 
 TEST(IndividualTimesteps, RestartContinuesBitForBit) {
   // A checkpoint falls at the end of a block, where every particle is synchronised; the
-  // continued run repeats the uninterrupted one byte for byte.
+  // continued run repeats the uninterrupted one byte for byte. The Sedov blast at 16^3 spreads
+  // its particles over many bins, and the wake-ups of the limiter run in both legs.
   const fs::path dir = scratch_dir();
-  const std::vector<std::string> sets{"run.end_time=200 s", "output.snapshot_every=50 s", "run.timesteps=individual",
-                                      "run.checkpoint_every=40"};
-  ASSERT_EQ(run(kQuickstart, dir / "a", sets).exit_code, 0);
+  const std::vector<std::string> sets{"bodies.gas.nodes_across=16", "run.timesteps=individual", "run.checkpoint_every=20"};
+  ASSERT_EQ(run(kSedov, dir / "a", sets).exit_code, 0);
   auto first = sets;
-  first.push_back("run.end_time=100 s");
-  ASSERT_EQ(run(kQuickstart, dir / "b", first).exit_code, 0);
+  first.push_back("run.end_time=0.025");
+  ASSERT_EQ(run(kSedov, dir / "b", first).exit_code, 0);
   fs::path checkpoint;
   for (const auto& e : fs::directory_iterator(dir / "b"))
     if (e.path().filename().string().starts_with("checkpoint_")) checkpoint = std::max(checkpoint, e.path());
   ASSERT_FALSE(checkpoint.empty()) << "the first leg wrote no checkpoint";
-  const CommandResult r = run(kQuickstart, dir / "b", sets, {"--restart", checkpoint.string()});
+  const CommandResult r = run(kSedov, dir / "b", sets, {"--restart", checkpoint.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   expect_same_snapshots(dir / "a", dir / "b");
   EXPECT_EQ(read_text(dir / "a" / "diagnostics.csv"), read_text(dir / "b" / "diagnostics.csv"));
 }
 
 TEST(IndividualTimesteps, TheLimiterWakesTheQuietGasASedovBlastEnters) {
+  // (Three Sedov runs at 24^3: left out of the sanitizer job, see README; the restart and
+  // thread-count tests run the same wake-ups there at 16^3.)
   // The ambient gas (c_s ~ 4e-3) asks for steps far longer than the run, so it starts in bin 0
   // of blocks as long as the output interval, while the blast sits many bins higher. Only the
   // limiter wakes the ambient particles as the shock reaches them.
