@@ -246,10 +246,9 @@ void NeighbourSearch::gather(ConstVec3Span x, std::span<const double> radius, Ne
 // |x_i - x_j| < radius[i] (gathered) or < radius[j] (i is in j's gather list). Cells need not
 // be as wide as the largest radius, so a few large smoothing lengths do not slow everyone down.
 void NeighbourSearch::symmetric(ConstVec3Span x, std::span<const double> radius, NeighbourList& out) const {
-  if (!domain_.any_periodic()) {
-    search_rows(x, radius, nullptr, n_, out);
-    return;
-  }
+  // (search_rows over every particle gives the same lists, 5 % faster with cells of one search
+  // radius, but 1.5x slower with the half-radius cells hydro.sph uses: its per-cell tests cost
+  // more than the gather's plain loops over ~125 cells per row.)
   NeighbourList& g = gathered_;  // buffers kept between calls
   query(x, radius, g);
   const std::size_t n = g.size();

@@ -41,9 +41,7 @@ class EJECTA_API NeighbourSearch {
   // All j != i with |x_i - x_j| < radius[i] (a gather search: density by summation).
   void gather(ConstVec3Span x, std::span<const double> radius, NeighbourList& out) const;
   // All j != i with |x_i - x_j| < max(radius[i], radius[j]) (symmetric: SPH forces, so that
-  // i sees j exactly when j sees i). In open space each row is searched in one pass out to the
-  // largest radius, skipping blocks of cells that neither radius[i] nor any radius inside them
-  // can bridge; in a periodic box, the gather list united with its transpose. Any cell size
+  // i sees j exactly when j sees i): the gather list united with its transpose. Any cell size
   // works; cells near the typical radius are fastest.
   void symmetric(ConstVec3Span x, std::span<const double> radius, NeighbourList& out) const;
   // The rows of symmetric() for the particles in `rows` only (ascending indices; individual
