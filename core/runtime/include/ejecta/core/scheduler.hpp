@@ -6,6 +6,9 @@
 // pass's stop_when_steady value has settled. After the initial conditions and after every step,
 // a guard checks the state (check_state) and stops the run, naming the particle, field, step,
 // time, value and the last good snapshot, on a non-finite or non-physical value.
+// With run.timesteps: individual each step above is a block of time-bin sub-steps instead
+// (TimeBins, core/runtime/src/time_bins.hpp); the guard and the diagnostics see every sub-step,
+// the passes, snapshots and checkpoints the block ends.
 #include <cstdint>
 #include <filesystem>
 #include <memory>
