@@ -55,10 +55,7 @@ Scheduler::Vote Scheduler::choose_dt(const sdk::StepInfo& now) const {
   sdk::TimestepContext ctx{now, sim_.scene(), sim_.length_scale()};
   for (const auto& c : sim_.criteria()) {
     const double dt = c.criterion->vote(sim_.store(), ctx);
-    if (std::isnan(dt) || dt <= 0.0)
-      throw sdk::RuntimeError("timestep criterion '" + c.name + "' voted dt = " + sdk::format_number(dt) + " at step " +
-                              std::to_string(now.step) + " (t = " + sdk::format_number(now.time) +
-                              " s): a step must be positive; the run stops here");
+    if (std::isnan(dt) || dt <= 0.0) refuse_vote(c.name, dt, now);
     if (dt < best.dt) best = {dt, c.name};
   }
   // Land exactly on the next output time and on end_time.
@@ -72,11 +69,7 @@ Scheduler::Vote Scheduler::choose_dt(const sdk::StepInfo& now) const {
     throw sdk::RuntimeError("no timestep criterion gave a finite step at step " + std::to_string(now.step) +
                             ": add one under `timestep:` or set timestep.dt_max");
   // Clipping to an output time may leave a sliver; anything else this small is a failure.
-  if (best.dt < dt_min_ && best.by != "output" && best.by != "end_time")
-    throw sdk::RuntimeError("timestep " + sdk::format_number(best.dt) + " s from '" + best.by + "' at step " +
-                            std::to_string(now.step) + " (t = " + sdk::format_number(now.time) +
-                            " s) is below timestep.dt_min_fraction x run.end_time = " + sdk::format_number(dt_min_) +
-                            " s: the run would not finish; the run stops here");
+  if (best.dt < dt_min_ && best.by != "output" && best.by != "end_time") refuse_short_step(best.dt, best.by, now, dt_min_);
   return best;
 }
 

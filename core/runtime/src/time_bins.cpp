@@ -20,6 +20,19 @@ constexpr std::int64_t kEnd = std::int64_t{1} << TimeBins::kMaxBin;  // the bloc
 constexpr std::size_t kThreaded = 4096;
 }  // namespace
 
+void refuse_vote(const std::string& criterion, double dt, const sdk::StepInfo& at) {
+  throw sdk::RuntimeError("timestep criterion '" + criterion + "' voted dt = " + sdk::format_number(dt) + " at step " +
+                          std::to_string(at.step) + " (t = " + sdk::format_number(at.time) +
+                          " s): a step must be positive; the run stops here");
+}
+
+void refuse_short_step(double dt, const std::string& by, const sdk::StepInfo& at, double dt_min) {
+  throw sdk::RuntimeError("timestep " + sdk::format_number(dt) + " s from '" + by + "' at step " +
+                          std::to_string(at.step) + " (t = " + sdk::format_number(at.time) +
+                          " s) is below timestep.dt_min_fraction x run.end_time = " + sdk::format_number(dt_min) +
+                          " s: the run would not finish; the run stops here");
+}
+
 TimeBins::TimeBins(Simulation& sim) : sim_(sim) {}
 
 void TimeBins::bind() {
@@ -62,10 +75,7 @@ std::string TimeBins::vote(const sdk::StepInfo& now, std::span<const std::uint32
   for (const auto& c : sim_.criteria()) {
     c.criterion->vote_each(sim_.store(), ctx, active, dt_);
     const double m = smallest();
-    if (std::isnan(m) || m <= 0.0)
-      throw sdk::RuntimeError("timestep criterion '" + c.name + "' voted dt = " + sdk::format_number(m) +
-                              " at step " + std::to_string(now.step) + " (t = " + sdk::format_number(now.time) +
-                              " s): a step must be positive; the run stops here");
+    if (std::isnan(m) || m <= 0.0) refuse_vote(c.name, m, now);
     if (m < best) best = m, by = c.name;
   }
   return by;
@@ -104,6 +114,14 @@ double TimeBins::block_length(double longest) const {
   return best;
 }
 
+void TimeBins::predict(std::size_t i, std::int64_t T) {
+  const double since_mid = (static_cast<double>(T - begin_[i]) - 0.5 * static_cast<double>(end_[i] - begin_[i])) * tick_;
+  v_.x[i] = vh_[0][i] + since_mid * a_.x[i];
+  v_.y[i] = vh_[1][i] + since_mid * a_.y[i];
+  v_.z[i] = vh_[2][i] + since_mid * a_.z[i];
+  for (auto& e : evolved_) e.value[i] = e.half[i] + since_mid * e.rate[i];
+}
+
 int TimeBins::bin_for(double dt) const {
   int b = 0;
   while (b < kMaxBin && std::ldexp(delta_, -b) > dt) ++b;
@@ -128,10 +146,7 @@ sdk::StepInfo TimeBins::run_block(const sdk::StepInfo& now, const Limits& limits
     throw sdk::RuntimeError("no timestep criterion gave a finite step at step " + std::to_string(now.step) +
                             ": add one under `timestep:` or set timestep.dt_max");
   if (std::min(fastest, delta_) < limits.dt_min && !(capped && fastest >= delta_))
-    throw sdk::RuntimeError("timestep " + sdk::format_number(std::min(fastest, delta_)) + " s from '" + by +
-                            "' at step " + std::to_string(now.step) + " (t = " + sdk::format_number(now.time) +
-                            " s) is below timestep.dt_min_fraction x run.end_time = " +
-                            sdk::format_number(limits.dt_min) + " s: the run would not finish; the run stops here");
+    refuse_short_step(std::min(fastest, delta_), by, now, limits.dt_min);
   if (fastest >= delta_) by = block_by;
   tick_ = std::ldexp(delta_, -kMaxBin);
   const double t_end = capped ? limits.cap : now.time + delta_;
@@ -178,12 +193,7 @@ sdk::StepInfo TimeBins::run_block(const sdk::StepInfo& now, const Limits& limits
         x_.y[i] += ds * drift_extra_.y[i];
         x_.z[i] += ds * drift_extra_.z[i];
       }
-      const double since_mid =
-          (static_cast<double>(next - begin_[i]) - 0.5 * static_cast<double>(end_[i] - begin_[i])) * tick_;
-      v_.x[i] = vh[0][i] + since_mid * a_.x[i];
-      v_.y[i] = vh[1][i] + since_mid * a_.y[i];
-      v_.z[i] = vh[2][i] + since_mid * a_.z[i];
-      for (auto& e : evolved_) e.value[i] = e.half[i] + since_mid * e.rate[i];
+      predict(i, next);
     }
     const sdk::Domain& domain = sim_.scene().domain;
     if (domain.any_periodic()) {
@@ -225,22 +235,20 @@ sdk::StepInfo TimeBins::run_block(const sdk::StepInfo& now, const Limits& limits
     step = at.step;
     SubStep sub{at, by, static_cast<std::int64_t>(active_.size()), 0, 0, T == kEnd};
     sub.step.active = {};
-    if (T == kEnd) {  // synchronised: every particle has just been kicked
-      int lo = kMaxBin, hi = 0;
-      for (std::size_t i = 0; i < n; ++i) lo = std::min<int>(lo, bin_[i]), hi = std::max<int>(hi, bin_[i]);
-      sub.bin_min = lo, sub.bin_max = hi;
+    auto report = [&] {  // with the bins in use now
+      sub.bin_min = *std::min_element(bin_.begin(), bin_.end());
+      sub.bin_max = *std::max_element(bin_.begin(), bin_.end());
       after(sub);
+    };
+    if (T == kEnd) {  // synchronised: every particle has just been kicked
+      report();
       return sub.step;
     }
     // New steps for the active particles: a longer one only where the timeline is aligned to it.
     by = vote(at, active_);
     double shortest = inf;
     for (const std::uint32_t i : active_) shortest = std::min(shortest, dt_[i]);
-    if (shortest < limits.dt_min)
-      throw sdk::RuntimeError("timestep " + sdk::format_number(shortest) + " s from '" + by + "' at step " +
-                              std::to_string(at.step) + " (t = " + sdk::format_number(at.time) +
-                              " s) is below timestep.dt_min_fraction x run.end_time = " +
-                              sdk::format_number(limits.dt_min) + " s: the run would not finish; the run stops here");
+    if (shortest < limits.dt_min) refuse_short_step(shortest, by, at, limits.dt_min);
     for (const std::uint32_t i : active_) {
       int b = bin_for(dt_[i]);
       while (T % ticks(b) != 0) ++b;
@@ -255,11 +263,8 @@ sdk::StepInfo TimeBins::run_block(const sdk::StepInfo& now, const Limits& limits
       end_[i] = T + ticks(bin_[i]);
       open(i);
     }
-    int lo = kMaxBin, hi = 0;
-    for (std::size_t i = 0; i < n; ++i) lo = std::min<int>(lo, bin_[i]), hi = std::max<int>(hi, bin_[i]);
-    sub.bin_min = lo, sub.bin_max = hi;
     integrated();
-    after(sub);
+    report();
   }
 }
 
@@ -298,12 +303,7 @@ void TimeBins::limit(std::int64_t T, int gap) {
       for (auto& e : evolved_) e.half[j] += change * e.rate[j];
       end_[j] = new_end;
       bin_[j] = static_cast<std::int8_t>(need);
-      // The velocity and values the next rates see, predicted along the shorter step.
-      const double since_mid = (static_cast<double>(T - begin_[j]) - 0.5 * static_cast<double>(new_end - begin_[j])) * tick_;
-      v_.x[j] = vh_[0][j] + since_mid * a_.x[j];
-      v_.y[j] = vh_[1][j] + since_mid * a_.y[j];
-      v_.z[j] = vh_[2][j] + since_mid * a_.z[j];
-      for (auto& e : evolved_) e.value[j] = e.half[j] + since_mid * e.rate[j];
+      predict(j, T);  // the velocity and values the next rates see, along the shorter step
     }
   }
 }

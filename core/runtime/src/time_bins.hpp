@@ -42,6 +42,11 @@
 
 namespace ejecta::core {
 
+// The refusals of a bad vote and of a step below timestep.dt_min_fraction x run.end_time,
+// worded the same for global and individual steps (the scheduler uses them too).
+[[noreturn]] void refuse_vote(const std::string& criterion, double dt, const sdk::StepInfo& at);
+[[noreturn]] void refuse_short_step(double dt, const std::string& by, const sdk::StepInfo& at, double dt_min);
+
 // What one sub-step reports (for diagnostics.csv and the progress line).
 struct SubStep {
   sdk::StepInfo step;        // step number and time after it, dt = the drift just taken
@@ -77,6 +82,9 @@ class TimeBins {
   // the name of the criterion that gave the smallest step among them.
   std::string vote(const sdk::StepInfo& now, std::span<const std::uint32_t> active);
   int bin_for(double dt) const;  // the smallest bin whose step Delta / 2^bin is <= dt
+  // Velocity and evolved scalars of particle i predicted to tick T from its half-step values:
+  // v = v_half + a (T - T_mid), the state the rates read.
+  void predict(std::size_t i, std::int64_t T);
   // The block length (no longer than `longest`) that needs fewest rate evaluations for the
   // steps in dt_.
   double block_length(double longest) const;
