@@ -4,12 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "csv.hpp"
 #include "snapshot_bytes.hpp"
 #include "test_support.hpp"
 #include "verify_support.hpp"
@@ -27,24 +26,13 @@ CommandResult run(const std::string& scenario, const fs::path& out, const std::v
   return run_cli(args);
 }
 
-// One column of diagnostics.csv, by name.
+// One column of diagnostics.csv, by name (the reader of tests/support/csv.hpp).
 std::vector<std::string> column(const fs::path& csv, const std::string& name) {
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  std::stringstream h(line);
-  for (std::string c; std::getline(h, c, ',');) header.push_back(c);
-  const auto k = static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
-  EXPECT_LT(k, header.size()) << name << " is not a column of " << csv;
+  const Csv table = parse_csv(read_text(csv));
+  const std::size_t k = table.column(name);
+  EXPECT_LT(k, table.header.size()) << name << " is not a column of " << csv;
   std::vector<std::string> out;
-  while (std::getline(in, line)) {
-    std::stringstream r(line);
-    std::string cell;
-    for (std::size_t i = 0; i <= k && std::getline(r, cell, ','); ++i) {
-    }
-    out.push_back(cell);
-  }
+  for (const auto& row : table.rows) out.push_back(k < row.size() ? row[k] : "");
   return out;
 }
 
