@@ -41,7 +41,7 @@ std::string BoundMass::approximations() const {
 
 sdk::AnalysisResult BoundMass::analyse(sdk::ParticleStore& store, const sdk::AnalysisContext& context) {
   const PassFields& f = fields_.get(store);  // resolved once per store layout
-  const BoundSet s = find_bound(f, options_);
+  const BoundSet s = find_bound(f, options_, context.step.tree);
   const auto flags = flag_.get(store, bound_field).values;
   for (std::size_t i = 0; i < s.bound.size(); ++i) flags[i] = s.bound[i];
 

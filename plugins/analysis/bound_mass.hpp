@@ -22,6 +22,7 @@ class BoundMass final : public sdk::Analysis {
   void declare_fields(sdk::ParticleStore& store) override;
   sdk::AnalysisResult analyse(sdk::ParticleStore& store, const sdk::AnalysisContext& context) override;
   std::vector<std::string> value_names() const override;
+  bool uses_index() const override { return true; }  // the tree potential walks it
   std::string approximations() const override;
 
  private:

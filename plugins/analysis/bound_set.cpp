@@ -40,7 +40,7 @@ void summarise(const sdk::ConstVec3Span& x, const sdk::ConstVec3Span& v, std::sp
 
 }  // namespace
 
-BoundSet find_bound(const PassFields& f, const BoundOptions& o) {
+BoundSet find_bound(const PassFields& f, const BoundOptions& o, const sdk::Octree* tree) {
   BoundSet s;
   const std::size_t n = f.n;
   s.bound.assign(n, 0);
@@ -56,7 +56,7 @@ BoundSet find_bound(const PassFields& f, const BoundOptions& o) {
     fixed.assign(n, o.softening);
     eps = fixed;
   }
-  PotentialRequest req{x, m, eps, {}, o.theta, o.G};
+  PotentialRequest req{x, m, eps, {}, o.theta, o.G, tree};
   std::vector<double> phi = tree_potential(req);
   s.frame_particle = static_cast<std::size_t>(std::min_element(phi.begin(), phi.end()) - phi.begin());
   classify(v, phi, v[s.frame_particle], s.bound);

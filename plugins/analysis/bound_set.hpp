@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 
 #include "ejecta/sdk/constants.hpp"
+#include "ejecta/sdk/octree.hpp"
 #include "ejecta/sdk/particles.hpp"
 #include "pass_fields.hpp"
 
@@ -46,6 +47,7 @@ struct BoundSet {
 
 // Reads position, velocity, mass and (when present) smoothing_length. An empty store gives an
 // empty set.
-BoundSet find_bound(const PassFields& fields, const BoundOptions& options);
+// tree: the simulation's octree over the same positions (AnalysisContext step.tree), or null.
+BoundSet find_bound(const PassFields& fields, const BoundOptions& options, const sdk::Octree* tree = nullptr);
 
 }  // namespace ejecta::plugins::analysis

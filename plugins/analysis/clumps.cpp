@@ -35,12 +35,13 @@ struct DisjointSets {
 
 }  // namespace
 
-std::vector<std::uint32_t> friends_of_friends(const sdk::ConstVec3Span& x, double b) {
+std::vector<std::uint32_t> friends_of_friends(const sdk::ConstVec3Span& x, double b, const sdk::Octree* shared) {
   const std::size_t n = x.size();
   DisjointSets sets(n);
   if (n == 0) return {};
-  sdk::Octree tree;
-  tree.build(x, 16);
+  sdk::Octree own;
+  if (!shared || shared->size() != n) own.build(x, 16);
+  const sdk::Octree& tree = shared && shared->size() == n ? *shared : own;
   const auto order = tree.order();
   const double b2 = b * b;
   const double* tx = tree.x();
@@ -111,7 +112,7 @@ sdk::AnalysisResult Clumps::analyse(sdk::ParticleStore& store, const sdk::Analys
   const auto x = f.x;
   const auto v = f.v;
   const auto m = f.m;
-  const std::vector<std::uint32_t> group = friends_of_friends(x, b);
+  const std::vector<std::uint32_t> group = friends_of_friends(x, b, context.step.tree);
   const std::size_t n = group.size();
 
   struct Clump {

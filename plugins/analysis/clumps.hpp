@@ -13,13 +13,17 @@
 // in a clump below min_members.
 #include "ejecta/sdk/analysis.hpp"
 #include "ejecta/sdk/declarations.hpp"
+#include "ejecta/sdk/octree.hpp"
 #include "ejecta/sdk/parameters.hpp"
 #include "pass_fields.hpp"
 
 namespace ejecta::plugins::analysis {
 
 // The friends-of-friends labels: group[i] is the smallest particle index of i's group.
-std::vector<std::uint32_t> friends_of_friends(const sdk::ConstVec3Span& x, double linking_length);
+// tree: the simulation's octree over x (StepInfo::tree), searched instead of one built here;
+// null (or a tree of another size): one is built.
+std::vector<std::uint32_t> friends_of_friends(const sdk::ConstVec3Span& x, double linking_length,
+                                              const sdk::Octree* tree = nullptr);
 
 struct ClumpsOptions {
   double linking_length = 0;  // [m]; 0: unset, linking_factor x the scene's spacing
@@ -36,6 +40,7 @@ class Clumps final : public sdk::Analysis {
   void declare_fields(sdk::ParticleStore& store) override;
   sdk::AnalysisResult analyse(sdk::ParticleStore& store, const sdk::AnalysisContext& context) override;
   std::vector<std::string> value_names() const override;
+  bool uses_index() const override { return true; }  // friends of friends on it
 
  private:
   ClumpsOptions options_;

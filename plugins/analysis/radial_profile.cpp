@@ -38,9 +38,9 @@ std::vector<std::string> RadialProfile::value_names() const {
   return {"remnant_mass", "half_mass_radius", "central_density", "max_radius"};
 }
 
-sdk::AnalysisResult RadialProfile::analyse(sdk::ParticleStore& store, const sdk::AnalysisContext& /*context*/) {
+sdk::AnalysisResult RadialProfile::analyse(sdk::ParticleStore& store, const sdk::AnalysisContext& context) {
   const PassFields& pf = fields_.get(store);  // resolved once per store layout
-  const BoundSet s = find_bound(pf, options_.remnant);
+  const BoundSet s = find_bound(pf, options_.remnant, context.step.tree);
   const std::size_t n = pf.n;
   const auto x = pf.x;
   const auto v = pf.v;

@@ -30,6 +30,7 @@ class RadialProfile final : public sdk::Analysis {
 
   sdk::AnalysisResult analyse(sdk::ParticleStore& store, const sdk::AnalysisContext& context) override;
   std::vector<std::string> value_names() const override;
+  bool uses_index() const override { return true; }  // the remnant's bound set: the tree potential
 
  private:
   RadialProfileOptions options_;

@@ -21,22 +21,42 @@ std::vector<double> tree_potential(const PotentialRequest& r) {
   const std::size_t ns = src.size();
   if (ns == 0 || n == 0) return phi;
 
-  std::vector<double> sx(ns), sy(ns), sz(ns);
-  for (std::size_t k = 0; k < ns; ++k) {
-    sx[k] = r.x.x[src[k]];
-    sy[k] = r.x.y[src[k]];
-    sz[k] = r.x.z[src[k]];
+  // The tree and, in its order, each place's particle and mass (0 for one that is no source).
+  sdk::Octree own;
+  const bool shared = r.tree && r.tree->size() == n;
+  std::vector<double> tm;
+  std::vector<std::uint32_t> tid;  // particle index of each place
+  if (shared) {
+    const auto order = r.tree->order();
+    tm.assign(n, 0.0);
+    tid.assign(order.begin(), order.end());
+    if (r.sources.empty()) {
+      for (std::size_t k = 0; k < n; ++k) tm[k] = r.mass[tid[k]];
+    } else {
+      const auto rank = r.tree->rank();
+      for (const std::uint32_t i : src) tm[rank[i]] = r.mass[i];
+    }
+  } else {
+    std::vector<double> sx(ns), sy(ns), sz(ns);
+    for (std::size_t k = 0; k < ns; ++k) {
+      sx[k] = r.x.x[src[k]];
+      sy[k] = r.x.y[src[k]];
+      sz[k] = r.x.z[src[k]];
+    }
+    own.build(sdk::ConstVec3Span(sx.data(), sy.data(), sz.data(), ns), 16);
+    const auto order = own.order();
+    tm.resize(ns);
+    tid.resize(ns);
+    for (std::size_t k = 0; k < ns; ++k) {
+      tid[k] = src[order[k]];
+      tm[k] = r.mass[tid[k]];
+    }
   }
-  sdk::Octree tree;
-  tree.build(sdk::ConstVec3Span(sx.data(), sy.data(), sz.data(), ns), 16);
-  const auto order = tree.order();
+  const sdk::Octree& tree = shared ? *r.tree : own;
+  const std::size_t places = tree.size();
   // Prefix sums of m, m x, m y, m z in tree order: a node's mass and centre in O(1).
-  std::vector<double> cm(ns + 1, 0.0), cx(ns + 1, 0.0), cy(ns + 1, 0.0), cz(ns + 1, 0.0);
-  std::vector<double> tm(ns);
-  std::vector<std::uint32_t> tid(ns);  // particle index of each source in tree order
-  for (std::size_t k = 0; k < ns; ++k) {
-    tid[k] = src[order[k]];
-    tm[k] = r.mass[tid[k]];
+  std::vector<double> cm(places + 1, 0.0), cx(places + 1, 0.0), cy(places + 1, 0.0), cz(places + 1, 0.0);
+  for (std::size_t k = 0; k < places; ++k) {
     cm[k + 1] = cm[k] + tm[k];
     cx[k + 1] = cx[k] + tm[k] * tree.x()[k];
     cy[k + 1] = cy[k] + tm[k] * tree.y()[k];
@@ -72,13 +92,15 @@ std::vector<double> tree_potential(const PotentialRequest& r) {
       const double* lo = tree.box_lo(a);
       const double* hi = tree.box_hi(a);
       const bool inside = xi >= lo[0] && xi <= hi[0] && yi >= lo[1] && yi <= hi[1] && zi >= lo[2] && zi <= hi[2];
-      if (!inside && size[a] * size[a] < theta2 * d2) {
+      if (nm[a] == 0.0) {
+        a = tree.next(a);  // no source in it
+      } else if (!inside && size[a] * size[a] < theta2 * d2) {
         sum += nm[a] / std::sqrt(d2 + e2);
         a = tree.next(a);
       } else if (tree.is_leaf(a)) {
         const std::size_t b = tree.first(a), e = b + tree.count(a);
         for (std::size_t k = b; k < e; ++k) {
-          if (tid[k] == i) continue;
+          if (tid[k] == i || tm[k] == 0.0) continue;
           const double ex = tx[k] - xi, ey = ty[k] - yi, ez = tz[k] - zi;
           const double q = ex * ex + ey * ey + ez * ez + e2;
           if (q > 0) sum += tm[k] / std::sqrt(q);

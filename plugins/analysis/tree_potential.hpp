@@ -3,7 +3,8 @@
 // analysis passes (a particle's binding energy needs it; gravity solvers are not asked, so
 // bound-mass works the same in a run, on a snapshot, and in a scene without self-gravity).
 //
-// Barnes-Hut monopole walk on the core's octree (sdk/octree.hpp) built over the sources: a node
+// Barnes-Hut monopole walk on the core's octree (sdk/octree.hpp), the simulation's own where the
+// request names it (the sources weighed, the rest massless), else one built over the sources: a node
 // of size s (the larger of its cell side and its box extent) at distance d from the target is
 // taken whole when s < theta d and the target lies outside its box; otherwise it is opened.
 // theta = 0 opens everything: the exact direct sum. The monopole error on the potential is of
@@ -18,6 +19,7 @@
 #include <span>
 #include <vector>
 
+#include "ejecta/sdk/octree.hpp"
 #include "ejecta/sdk/particles.hpp"
 
 namespace ejecta::plugins::analysis {
@@ -30,6 +32,10 @@ struct PotentialRequest {
   std::span<const std::uint32_t> sources;
   double theta = 0.5;
   double G = 0.0;
+  // The simulation's octree over x (StepInfo::tree), walked instead of a tree of the sources
+  // built here; particles that are not sources weigh nothing in it. Null (or a tree of another
+  // size): one is built over the sources.
+  const sdk::Octree* tree = nullptr;
 };
 
 // Potential per unit mass [J/kg] at every particle.

@@ -83,12 +83,7 @@ const sdk::Declarations<OctreeOptions>& OctreeGravity::declarations() {
         .finite();
     d.boolean("quadrupole", &O::quadrupole,
               "Quadrupole moments on the nodes (false: monopoles only, ~3x the error at equal theta)");
-    d.integer("leaf_size", &O::leaf_size, "Largest number of particles in a tree leaf").min(1).max(1024);
     d.integer("group_size", &O::group_size, "Largest number of targets sharing one tree walk").min(1).max(4096);
-    d.integer("rebuild_every", &O::rebuild_every,
-              "Steps between tree rebuilds; in between the tree is refitted (boxes and moments recomputed "
-              "for the new positions, order kept). 1: rebuild every step")
-        .min(1);
     d.only_with("alpha", "criterion", {"relative"});
     return d;
   }();
@@ -136,13 +131,11 @@ std::string OctreeGravity::approximations() const {
   text += options_.quadrupole ? "quadrupole" : "monopole";
   if (options_.criterion == Criterion::geometric) text += ", theta = " + sdk::format_number(options_.theta);
   else text += ", relative criterion alpha = " + sdk::format_number(options_.alpha);
-  if (options_.rebuild_every > 1)
-    text += ", rebuilt every " + std::to_string(options_.rebuild_every) + " steps (refitted in between)";
   return text + "; " + softening_.describe(kernel_);
 }
 
 void OctreeGravity::compute_moments() {
-  const sdk::Octree& t = tree_;
+  const sdk::Octree& t = *tree_in_use_;
   const std::size_t nn = t.nodes();
   for (auto* v : {&mass_, &cx_, &cy_, &cz_, &qxx_, &qyy_, &qzz_, &qxy_, &qxz_, &qyz_, &eps_max_,
                   &b_max_})
@@ -245,17 +238,25 @@ void OctreeGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& step
   const std::span<double> potential = f.potential;
 
   stats_ = {};
-  // Rebuilt on steps that are multiples of rebuild_every (by step number, so a run and its
-  // restart agree on the schedule) and whenever the tree does not match the store.
-  const bool rebuild = tree_.size() != n || step.step % options_.rebuild_every == 0;
-  if (rebuild) {
-    tree_.build(pos, options_.leaf_size);
-    groups_ = tree_.groups(options_.group_size);
+  if (step.tree && step.tree->size() == n) {
+    // The simulation's one index, built or refitted by the core for this step.
+    tree_in_use_ = step.tree;
+    stats_.shared = true;
   } else {
-    tree_.refit(pos);
+    // No index given (outside a run): a tree of its own, rebuilt on steps that are multiples of
+    // rebuild_every (by step number, so a run and its restart agree) and whenever it does not
+    // match the store.
+    if (own_tree_.size() != n || step.step % options_.rebuild_every == 0) own_tree_.build(pos, options_.leaf_size);
+    else own_tree_.refit(pos);
+    tree_in_use_ = &own_tree_;
   }
-  stats_.rebuilt = rebuild;
-  stats_.nodes = static_cast<std::int64_t>(tree_.nodes());
+  const sdk::Octree& tree = *tree_in_use_;
+  stats_.rebuilt = tree.build_id() != groups_build_;
+  if (stats_.rebuilt) {
+    groups_ = tree.groups(options_.group_size);
+    groups_build_ = tree.build_id();
+  }
+  stats_.nodes = static_cast<std::int64_t>(tree.nodes());
   stats_.groups = static_cast<std::int64_t>(groups_.size());
   if (n == 0) return;
 
@@ -266,7 +267,7 @@ void OctreeGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& step
   rs2_.resize(n);
   ids_.resize(n);
   const double support = kernel_->support();
-  const auto order = tree_.order();
+  const auto order = tree.order();
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = order[k];
@@ -280,7 +281,7 @@ void OctreeGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& step
   const bool all = step.all_active();
   if (!all) {
     active_.assign(n, 0);
-    const auto rank = tree_.rank();
+    const auto rank = tree.rank();
     for (const std::uint32_t i : step.active) active_[rank[i]] = 1;
   }
 
@@ -291,10 +292,10 @@ void OctreeGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& step
   const double alpha = options_.alpha;
   const bool quadrupole = options_.quadrupole;
   const bool uniform = !softening_.from_smoothing_length();
-  const double* tx = tree_.x();
-  const double* ty = tree_.y();
-  const double* tz = tree_.z();
-  const std::size_t nn = tree_.nodes();
+  const double* tx = tree.x();
+  const double* ty = tree.y();
+  const double* tz = tree.z();
+  const std::size_t nn = tree.nodes();
   const std::int64_t ngroups = static_cast<std::int64_t>(groups_.size());
 
   // Packed node data for the walk, with the node's size l = max(cell side, box extent) (the box
@@ -304,9 +305,9 @@ void OctreeGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& step
 #pragma omp parallel for schedule(static)
   for (std::size_t nd = 0; nd < nn; ++nd) {
     WalkNode& w = walk_[nd];
-    const double* lo = tree_.box_lo(nd);
-    const double* hi = tree_.box_hi(nd);
-    const double* cc = tree_.cell_centre(nd);
+    const double* lo = tree.box_lo(nd);
+    const double* hi = tree.box_hi(nd);
+    const double* cc = tree.cell_centre(nd);
     for (int k = 0; k < 3; ++k) {
       w.lo[k] = lo[k];
       w.hi[k] = hi[k];
@@ -314,14 +315,14 @@ void OctreeGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& step
     w.com[0] = cx_[nd];
     w.com[1] = cy_[nd];
     w.com[2] = cz_[nd];
-    const double l = std::max({tree_.cell_side(nd), hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+    const double l = std::max({tree.cell_side(nd), hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
     const double dx = cx_[nd] - cc[0], dy = cy_[nd] - cc[1], dz = cz_[nd] - cc[2];
     const double r_open = l / options_.theta + std::sqrt(dx * dx + dy * dy + dz * dz);
     w.r_open2 = r_open * r_open;
     w.b_max2 = b_max_[nd] * b_max_[nd];
     w.soft = support * eps_max_[nd];
     w.mass_l2 = mass_[nd] * l * l;
-    w.next = tree_.next(nd);
+    w.next = tree.next(nd);
   }
   const WalkNode* walk = walk_.data();
 
@@ -351,16 +352,16 @@ void OctreeGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& step
       glo[k] = std::numeric_limits<double>::infinity();
       ghi[k] = -glo[k];
     }
-    for (std::uint32_t g = group.first_node;; g = tree_.next(g)) {
+    for (std::uint32_t g = group.first_node;; g = tree.next(g)) {
       for (int k = 0; k < 3; ++k) {
-        glo[k] = std::min(glo[k], tree_.box_lo(g)[k]);
-        ghi[k] = std::max(ghi[k], tree_.box_hi(g)[k]);
+        glo[k] = std::min(glo[k], tree.box_lo(g)[k]);
+        ghi[k] = std::max(ghi[k], tree.box_hi(g)[k]);
       }
       gsoft = std::max(gsoft, support * eps_max_[g]);
       if (g == group.last_node) break;
     }
     if (!all) {
-      const double* tp[3] = {tree_.x(), tree_.y(), tree_.z()};
+      const double* tp[3] = {tree.x(), tree.y(), tree.z()};
       gsoft = 0.0;
       for (int k = 0; k < 3; ++k) {
         glo[k] = std::numeric_limits<double>::infinity();
@@ -411,7 +412,7 @@ void OctreeGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& step
         lists.accepted.push_back(nd);
         nd = w.next;
       } else if (w.next == nd + 1) {  // a leaf
-        lists.ranges.push_back({tree_.first(nd), tree_.count(nd)});
+        lists.ranges.push_back({tree.first(nd), tree.count(nd)});
         nd = w.next;
       } else {
         ++nd;

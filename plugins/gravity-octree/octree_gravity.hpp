@@ -1,7 +1,8 @@
 #pragma once
 // gravity.octree: Barnes-Hut self-gravity on the core's octree (sdk/octree.hpp).
 //
-// Per step: build the tree (or refit it, `rebuild_every`), compute each node's mass, centre of
+// Per step: take the simulation's one octree (StepInfo::tree; outside a run, a tree of its own,
+// built or refitted per `rebuild_every` of the options), compute each node's mass, centre of
 // mass, traceless quadrupole and largest softening bottom-up, then walk the tree once per
 // *group* of nearby targets (a node of at most group_size particles): a node is accepted as a
 // multipole when it passes the opening criterion for every point of the group's box, its
@@ -42,8 +43,10 @@ struct OctreeOptions {
   Criterion criterion = Criterion::geometric;
   double alpha = 0.005;
   bool quadrupole = true;
-  int leaf_size = 16;
   int group_size = 64;
+  // Only for a tree of its own, when the caller gives none (StepInfo::tree: a test, a
+  // benchmark); in a run the core's index has run.tree_leaf_size and run.tree_rebuild_every.
+  int leaf_size = 16;
   int rebuild_every = 1;
 };
 
@@ -55,7 +58,8 @@ struct OctreeStats {
   std::int64_t nodes = 0;
   std::int64_t groups = 0;         // groups walked (those with an active particle)
   std::int64_t targets = 0;        // particles whose gravity was computed
-  bool rebuilt = false;
+  bool rebuilt = false;             // the tree in use was built (not refitted) for this step
+  bool shared = false;              // the tree was the simulation's (StepInfo::tree)
 };
 
 // What the walk reads of a node, packed together (two cache lines per visit, not ten arrays).
@@ -88,11 +92,13 @@ class OctreeGravity final : public sdk::Gravity {
   // Individual time steps: the tree holds every particle at its current position; groups
   // without an active particle are skipped, and a group's walk serves its active members only.
   bool computes_subsets() const override { return true; }
+  bool uses_index() const override { return true; }  // walks the simulation's octree
   std::string approximations() const override;
 
   const OctreeOptions& options() const { return options_; }
   const OctreeStats& last_stats() const { return stats_; }
-  const sdk::Octree& tree() const { return tree_; }
+  // The tree of the last compute(): the simulation's, or the solver's own.
+  const sdk::Octree& tree() const { return tree_in_use_ ? *tree_in_use_ : own_tree_; }
 
  private:
   // Mass, centre of mass, quadrupole, largest eps and b_max of every node, bottom-up.
@@ -104,8 +110,10 @@ class OctreeGravity final : public sdk::Gravity {
   bool set_up_ = false;
   sdk::FieldCache<sdk::GravityFields> fields_;  // resolved once per store layout
 
-  sdk::Octree tree_;
+  sdk::Octree own_tree_;                      // without StepInfo::tree only
+  const sdk::Octree* tree_in_use_ = nullptr;  // for the current compute()
   std::vector<sdk::Octree::Group> groups_;
+  std::uint64_t groups_build_ = 0;            // Octree::build_id() of groups_
   // Tree order copies of the particle data: m, eps, (support eps)^2, tree index.
   std::vector<double> m_, eps_, rs2_, eps_by_particle_;
   std::vector<std::uint32_t> ids_;

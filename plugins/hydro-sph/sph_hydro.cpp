@@ -26,18 +26,6 @@ constexpr double kGrow = 1.3;
 constexpr int kRounds = 8;
 constexpr double kTolerance = 1e-8;
 
-// Cells of the neighbour grid near the median search radius: the fastest choice when most
-// smoothing lengths are alike and a few (ejecta, shocked gas) differ.
-// `r` is a scratch copy the caller keeps between steps (no fresh pages per step).
-double typical_radius(const std::vector<double>& radius, std::vector<double>& r) {
-  r.assign(radius.begin(), radius.end());
-  std::erase(r, 0.0);
-  if (r.empty()) return 1.0;
-  auto mid = r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2);
-  std::nth_element(r.begin(), mid, r.end());
-  return *mid;
-}
-
 }  // namespace
 
 void SphFields::bind(sdk::ParticleStore& store, const SphOptions& options) {
@@ -195,7 +183,14 @@ void SphHydro::constrain(sdk::ParticleStore& store) {
 // by Newton's method safeguarded by bisection; F increases with h. Candidates are gathered out
 // to kGrow times the support of the current h; a particle whose root lies beyond is moved to
 // the edge and gathered again in the next round.
-void SphHydro::solve_smoothing_lengths(sdk::ParticleStore& store, std::span<const std::uint32_t> active) {
+const sdk::Octree& SphHydro::tree_for(const sdk::StepInfo& step, sdk::ConstVec3Span x) {
+  if (step.tree && step.tree->size() == x.n) return *step.tree;
+  own_tree_.build(x, 16);
+  return own_tree_;
+}
+
+void SphHydro::solve_smoothing_lengths(sdk::ParticleStore& store, std::span<const std::uint32_t> active,
+                                       const sdk::Octree& tree) {
   const SphFields& fields = fields_.get(store, options_);
   const auto x = fields.x;
   const auto m = fields.m;
@@ -209,16 +204,13 @@ void SphHydro::solve_smoothing_lengths(sdk::ParticleStore& store, std::span<cons
   for (const std::uint32_t i : active) done[i] = 0;
   radius_.resize(n);
   for (int round = 0; round < kRounds; ++round) {
-    double rmax = 0;
     std::size_t pending = 0;
     for (std::size_t i = 0; i < n; ++i) {
       radius_[i] = done[i] ? 0.0 : support * std::min(h[i] * kGrow, hmax);
-      rmax = std::max(rmax, radius_[i]);
       pending += !done[i];
     }
     if (pending == 0) break;
-    search_.build(x, 0.5 * (round == 0 ? typical_radius(radius_, scratch_) : rmax), domain_);
-    search_.gather(x, radius_, list_);
+    search_.gather(tree, radius_, {}, list_, domain_);
     const bool periodic = domain_.any_periodic();
     kernel.dispatch([&](auto p) {
       constexpr int P = decltype(p)::value;
@@ -317,21 +309,19 @@ SphArrays SphHydro::arrays(const SphFields& f) const {
 }
 
 void SphHydro::compute(sdk::ParticleStore& store, const sdk::StepInfo& step) {
-  if (options_.summation) solve_smoothing_lengths(store, step.active);
   const SphFields& f = fields_.get(store, options_);
+  const sdk::Octree& tree = tree_for(step, f.x);
+  if (options_.summation) solve_smoothing_lengths(store, step.active, tree);
   evaluate_eos_by_material(bindings_.eos, f.material, f.rho, f.u, f.P, f.c, eos_scratch_);
-  const auto x = f.x;
   const auto h = f.h;
   const std::size_t n = h.size();
   const sdk::KernelTable& kernel = bindings_.kernel;
   radius_.resize(n);
   for (std::size_t i = 0; i < n; ++i) radius_[i] = kernel.support() * h[i];
   if (n == 0) return;
-  search_.build(x, 0.5 * typical_radius(radius_, scratch_), domain_);
   // Individual time steps: lists (and so rates) for the active particles only; their
   // neighbours enter with the state the scheduler predicted for them.
-  if (step.all_active()) search_.symmetric(x, radius_, list_);
-  else search_.symmetric(x, radius_, step.active, list_);
+  search_.symmetric(tree, radius_, step.active, list_, domain_);
   SphArrays a = arrays(f);
   if (!step.all_active()) a.rows = step.active.data();
   const SphCoefficients k{options_.alpha, options_.beta, options_.xsph};

@@ -14,6 +14,8 @@
 #include "ejecta/sdk/declarations.hpp"
 #include "ejecta/sdk/hydro.hpp"
 #include "ejecta/sdk/neighbours.hpp"
+#include "ejecta/sdk/octree.hpp"
+#include "ejecta/sdk/tree_neighbours.hpp"
 #include "ejecta/sdk/parameters.hpp"
 #include "ejecta/sdk/particles.hpp"
 #include "sph_loops.hpp"
@@ -59,6 +61,7 @@ class SphHydro final : public sdk::Hydro {
   double smoothing_length() const override { return min_h_; }
   std::string drift_velocity() const override;
   bool computes_subsets() const override { return true; }
+  bool uses_index() const override { return true; }  // neighbours from the simulation's octree
   const sdk::NeighbourList* neighbours() const override { return &list_; }
   std::string approximations() const override;
 
@@ -67,8 +70,12 @@ class SphHydro final : public sdk::Hydro {
   double eta() const { return eta_; }
 
  private:
+  // The tree to search: the simulation's one index (StepInfo::tree), else one of its own
+  // (outside a run: tests, benchmarks), built on the current positions.
+  const sdk::Octree& tree_for(const sdk::StepInfo& step, sdk::ConstVec3Span x);
   // Summation density, for the `active` particles (empty: all).
-  void solve_smoothing_lengths(sdk::ParticleStore& store, std::span<const std::uint32_t> active);
+  void solve_smoothing_lengths(sdk::ParticleStore& store, std::span<const std::uint32_t> active,
+                               const sdk::Octree& tree);
   void tie_h_to_density(sdk::ParticleStore& store);         // continuity density
   SphArrays arrays(const SphFields& f) const;
 
@@ -77,10 +84,11 @@ class SphHydro final : public sdk::Hydro {
   sdk::HydroBindings bindings_;
   sdk::Domain domain_;
   double eta_ = 0.0, h_max_ = 0.0, min_h_ = 0.0;
-  sdk::NeighbourSearch search_;
+  sdk::TreeNeighbours search_;
+  sdk::Octree own_tree_;  // without StepInfo::tree only
   sdk::NeighbourList list_;
   std::vector<std::vector<double>> eos_scratch_;
-  std::vector<double> radius_, scratch_;
+  std::vector<double> radius_;
 };
 
 }  // namespace ejecta::plugins::sph

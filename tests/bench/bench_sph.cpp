@@ -30,6 +30,8 @@
 #include "../../plugins/hydro-sph/sph_loops.hpp"
 #include "../../plugins/kernels/kernel_catalogue.hpp"
 #include "ejecta/sdk/neighbours.hpp"
+#include "ejecta/sdk/octree.hpp"
+#include "ejecta/sdk/tree_neighbours.hpp"
 
 using namespace ejecta;
 
@@ -218,6 +220,44 @@ void BM_NeighbourBuildSymmetric(benchmark::State& state) {
   common_counters(state, p, list);
 }
 BENCHMARK(BM_NeighbourBuildSymmetric)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
+// The same lists from the simulation's one index: the octree build (leaf size 16, as the
+// scheduler builds it) and the grouped tree search (tree_neighbours.hpp).
+void BM_TreeBuildGather(benchmark::State& state) {
+  Particles& p = particles();
+  sdk::Octree tree;
+  sdk::TreeNeighbours search;
+  sdk::NeighbourList list;
+  for (auto _ : state) {
+    tree.build(p.positions(), 16);
+    search.gather(tree, p.radius, {}, list, p.domain);
+    benchmark::DoNotOptimize(list.index.data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * list.pairs());
+  state.SetLabel("octree build + gather, items = list entries");
+  state.counters["pairs_per_s"] =
+      benchmark::Counter(static_cast<double>(list.pairs()), benchmark::Counter::kIsIterationInvariantRate);
+  common_counters(state, p, list);
+}
+BENCHMARK(BM_TreeBuildGather)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
+void BM_TreeBuildSymmetric(benchmark::State& state) {
+  Particles& p = particles();
+  sdk::Octree tree;
+  sdk::TreeNeighbours search;
+  sdk::NeighbourList list;
+  for (auto _ : state) {
+    tree.build(p.positions(), 16);
+    search.symmetric(tree, p.radius, {}, list, p.domain);
+    benchmark::DoNotOptimize(list.index.data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * list.pairs());
+  state.SetLabel("octree build + symmetric, items = list entries (ordered pairs)");
+  state.counters["pairs_per_s"] =
+      benchmark::Counter(static_cast<double>(list.pairs()), benchmark::Counter::kIsIterationInvariantRate);
+  common_counters(state, p, list);
+}
+BENCHMARK(BM_TreeBuildSymmetric)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 }  // namespace
 

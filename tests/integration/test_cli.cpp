@@ -206,8 +206,9 @@ TEST(CliDescribe, RulesBetweenKeysArePrinted) {
   // The octree's one rule, and the integer limit of an int member.
   const auto octree = ejecta({"describe", "gravity", "octree"});
   EXPECT_NE(octree.out.find("Rules:\n  `alpha` only with `criterion: relative`\n"), std::string::npos) << octree.out;
-  EXPECT_NE(octree.out.find("rebuild_every  (integer, default 1, 1 <= rebuild_every <= 2147483647)"), std::string::npos)
-      << octree.out;
+  const auto bound = ejecta({"describe", "analysis", "bound-mass"});
+  EXPECT_NE(bound.out.find("max_iterations  (integer, default 50, 1 <= max_iterations <= 2147483647)"), std::string::npos)
+      << bound.out;
 }
 
 TEST(CliDescribe, UnknownNameIsBadInputWithASuggestion) {

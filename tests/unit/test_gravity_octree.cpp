@@ -26,6 +26,7 @@ namespace {
 namespace sdk = ejecta::sdk;
 using ejecta::plugins::gravity_direct::DirectGravity;
 using ejecta::plugins::gravity_octree::OctreeGravity;
+using ejecta::plugins::gravity_octree::OctreeOptions;
 using Eigen::Vector3d;
 
 using Overrides = std::vector<std::pair<std::string, sdk::ParamValue>>;
@@ -301,18 +302,42 @@ TEST(OctreeGravity, RelativeCriterionAndRefitStayAccurate) {
     solver.compute(store, {});
     EXPECT_LT(rms_relative_error(result_of(store), ref), 2e-3);
   }
-  // Refit: build on shifted positions, move them back, refit: the same accuracy as a rebuild.
+  // Refit: a tree built on shifted positions, then moved back and refitted (as the core's one
+  // index is between rebuilds) and handed in as StepInfo::tree: the same accuracy as a rebuild.
   {
-    OctreeGravity solver(resolved<OctreeGravity>(with(kSoft, {{"G", 1.0}, {"rebuild_every", std::int64_t{10}}})));
+    OctreeGravity solver(resolved<OctreeGravity>(with(kSoft, {{"G", 1.0}})));
     sdk::ParticleStore store;
     std::mt19937_64 rng(1);
     std::normal_distribution<double> jitter(0.0, 0.02);
     std::vector<Vector3d> shift;
     for (std::size_t i = 0; i < c.x.size(); ++i) shift.emplace_back(jitter(rng), jitter(rng), jitter(rng));
     prepare(solver, store, c, shift);
+    sdk::Octree tree;
+    tree.build(std::as_const(store).vec3("position"), 16);
+    sdk::StepInfo step;
+    step.tree = &tree;
+    solver.compute(store, step);
+    EXPECT_TRUE(solver.last_stats().rebuilt);
+    EXPECT_TRUE(solver.last_stats().shared);
+    for (std::size_t i = 0; i < c.x.size(); ++i) store.vec3("position").set(i, c.x[i]);
+    tree.refit(std::as_const(store).vec3("position"));
+    step.step = 1;
+    const std::uint64_t builds = sdk::Octree::builds();
+    solver.compute(store, step);
+    EXPECT_FALSE(solver.last_stats().rebuilt);
+    EXPECT_EQ(sdk::Octree::builds(), builds);  // the solver built no tree of its own
+    EXPECT_LT(rms_relative_error(result_of(store), ref), 1e-3);
+  }
+  // Without a tree given it builds its own, and rebuild_every (options, outside a run) refits.
+  {
+    OctreeOptions o = OctreeGravity::declarations().read(resolved<OctreeGravity>(with(kSoft, {{"G", 1.0}})));
+    o.rebuild_every = 10;
+    OctreeGravity solver(o);
+    sdk::ParticleStore store;
+    prepare(solver, store, c);
     solver.compute(store, {});
     EXPECT_TRUE(solver.last_stats().rebuilt);
-    for (std::size_t i = 0; i < c.x.size(); ++i) store.vec3("position").set(i, c.x[i]);
+    EXPECT_FALSE(solver.last_stats().shared);
     sdk::StepInfo next;
     next.step = 1;  // not a multiple of rebuild_every: a refit
     solver.compute(store, next);

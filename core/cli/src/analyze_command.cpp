@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <utility>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,6 +34,7 @@
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/fields.hpp"
 #include "ejecta/sdk/format.hpp"
+#include "ejecta/sdk/octree.hpp"
 
 namespace ejecta::cli {
 
@@ -162,7 +164,11 @@ int run(const Args& a) {
   const fs::path first = path.parent_path() / io::snapshot_file_name(0);
   std::error_code ec;
   const bool have_first = fs::is_regular_file(first, ec) && !fs::equivalent(first, path, ec);
-  const sdk::StepInfo step{snap.step, snap.time, 0.0, {}};
+  // One index for every pass, as in a run (StepInfo::tree).
+  sdk::Octree index;
+  index.build(std::as_const(store).get(sdk::field::position), 16);
+  sdk::StepInfo step{snap.step, snap.time, 0.0, {}};
+  step.tree = &index;
   if (have_first) {
     const core::verification::Snapshot start = core::verification::read_snapshot(first);
     const sdk::ParticleStore initial = store_of(start);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -41,13 +42,18 @@ void radix_sort(std::vector<std::uint64_t>& keys, std::vector<std::uint32_t>& in
   }
 }
 
+std::atomic<std::uint64_t> g_builds{0};
+
 }  // namespace
+
+std::uint64_t Octree::builds() { return g_builds.load(); }
 
 void Octree::build(ConstVec3Span x, int leaf_size) {
   if (leaf_size < 1) throw RuntimeError("Octree::build: leaf_size must be >= 1, got " + std::to_string(leaf_size));
   if (x.n > std::numeric_limits<std::uint32_t>::max() - 1)
     throw RuntimeError("Octree: more than 2^32 - 2 particles in one process");
   leaf_size_ = leaf_size;
+  build_id_ = ++g_builds;
   const std::size_t n = x.n;
   first_.clear();
   count_.clear();

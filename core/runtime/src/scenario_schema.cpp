@@ -149,6 +149,19 @@ CoreSection run_section() {
            "global: every particle takes the smallest step any criterion asks for; individual: each takes its own "
            "in power-of-two time bins (docs/timesteps.md), with only the particles whose step ends computed")
       .def(std::string{"global"});
+  p.integer("tree_leaf_size",
+            "Largest number of particles in a leaf of the simulation's one octree (shared by hydro's neighbour "
+            "search, octree gravity and the analysis passes)")
+      .def(std::int64_t{16}).min(1).max(1024);
+  p.integer("tree_rebuild_every",
+            "Steps between rebuilds of the octree; in between it is refitted (boxes recomputed for the new "
+            "positions, order kept). 1: rebuild every step")
+      .def(std::int64_t{1}).min(1);
+  p.boolean("morton_resort",
+            "Re-sort the particle store into the octree's Morton order whenever locality has decayed (more "
+            "than a fifth of consecutive tree places far apart in the store), at a step or block boundary; "
+            "neighbours then sit close in memory. Snapshots list particles in store order (ParticleIDs name them)")
+      .def(true);
   p.integer("checkpoint_every", "Steps between checkpoints; 0: none").def(std::int64_t{0}).min(0);
   p.integer("checkpoint_keep", "How many of the latest checkpoints to keep").def(std::int64_t{2}).min(1);
   p.integer("threads", "OpenMP threads; 0: OpenMP's default (all cores); also --threads").def(std::int64_t{0}).min(0);

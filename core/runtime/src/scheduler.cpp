@@ -190,6 +190,7 @@ io::CheckpointState Scheduler::state(const sdk::StepInfo& now) const {
   st.integers["snapshot_index"] = snapshot_index_;
   st.integers["snapshot_tick"] = snapshot_tick_;
   st.integers["last_snapshot_step"] = last_snapshot_step_;
+  st.integers["index.resort_pending"] = sim_.resort_pending() ? 1 : 0;
   st.reals["last_snapshot_time"] = last_snapshot_time_;
   for (std::size_t a = 0; a < analysis_ticks_.size(); ++a) {
     const std::string key = std::to_string(a);
@@ -248,7 +249,9 @@ std::string Scheduler::run_analyses(const sdk::StepInfo& now, bool at_start, boo
     sdk::AnalysisResult result;
     {
       PhaseTimer timer(sim_.timings(), "analysis");
-      result = passes[a].pass->analyse(sim_.store(), {now, sim_.scene()});
+      sdk::AnalysisContext context{now, sim_.scene()};
+      context.step.tree = sim_.index_now();  // the passes search the one index too
+      result = passes[a].pass->analyse(sim_.store(), context);
     }
     for (const auto& w : result.warnings) sdk::log::warn("analysis." + spec.pass.name + ": " + w);
     if (!spec.stop_when_steady.empty() && cadence) {
@@ -307,6 +310,7 @@ RunResult Scheduler::run_steps(const std::optional<fs::path>& restart, sdk::Step
     snapshot_index_ = st.integers.at("snapshot_index");
     snapshot_tick_ = st.integers.at("snapshot_tick");
     last_snapshot_step_ = st.integers.at("last_snapshot_step");
+    if (auto it = st.integers.find("index.resort_pending"); it != st.integers.end()) sim_.set_resort_pending(it->second != 0);
     if (auto it = st.reals.find("last_snapshot_time"); it != st.reals.end()) last_snapshot_time_ = it->second;
     for (std::size_t a = 0; a < analysis_ticks_.size(); ++a) {
       const std::string key = std::to_string(a);
@@ -359,7 +363,9 @@ RunResult Scheduler::run_steps(const std::optional<fs::path>& restart, sdk::Step
     sim_.bus().publish(RunStarted{sim_, false});
     const Totals t0 = sim_.totals();
     sim_.bus().publish(StepEnded{sim_, now, "", t0, 0.0});
-    for (auto& pass : sim_.analyses()) pass.pass->begin(store, {now, sim_.scene()});
+    sdk::AnalysisContext context{now, sim_.scene()};
+    context.step.tree = sim_.index_now();
+    for (auto& pass : sim_.analyses()) pass.pass->begin(store, context);
     run_analyses(now, true, false, false);
     write_snapshot(now);
   }
@@ -401,6 +407,9 @@ RunResult Scheduler::run_steps(const std::optional<fs::path>& restart, sdk::Step
     if (reason.empty()) reason = finished();
     if (!reason.empty()) break;
     const std::int64_t previous_step = now.step;
+    // A step or block boundary: nothing holds per-particle state by store index, so the store
+    // may be re-sorted into Morton order here (Simulation::resort_if_decayed).
+    if (sim_.resort_if_decayed()) sdk::log::debug("step " + std::to_string(now.step) + ": store re-sorted into Morton order");
     if (individual_) {
       // One block of individual steps (time_bins.hpp), ending at the next output time or
       // end_time at the latest; the guard and the diagnostics see every sub-step.

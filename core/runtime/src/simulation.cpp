@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "ejecta/core/initial_conditions.hpp"
 #include "ejecta/core/plugin_loader.hpp"
@@ -44,6 +45,9 @@ Simulation::Simulation(Scenario scenario, PluginLoader& loader) : loader_(loader
   eos_ = create_materials(scenario, loader_);
   scenario_ = resolve_bodies(scenario, eos_, loader_);
   output_dir_ = scenario_.output.string("directory");
+  tree_leaf_size_ = static_cast<int>(scenario_.run.integer("tree_leaf_size"));
+  tree_rebuild_every_ = scenario_.run.integer("tree_rebuild_every");
+  morton_resort_ = scenario_.run.boolean("morton_resort");
   Registry& reg = loader_.registry();
   // Only what the scene names is created, and only the fields someone declares are allocated.
   store_.declare(field::position);
@@ -347,6 +351,9 @@ void Simulation::deposit_blast(const BodySpec& body, std::size_t first, std::siz
 
 void Simulation::setup_components() {
   if (!std::isfinite(scene_.spacing)) scene_.spacing = 0;
+  rates_use_index_ = (gravity_ && gravity_->uses_index()) || (hydro_ && hydro_->uses_index());
+  passes_use_index_ = std::any_of(analyses_.begin(), analyses_.end(),
+                                  [](const ScheduledAnalysis& a) { return a.pass && a.pass->uses_index(); });
   for (auto& e : eos_) e->setup(store_, scene_);
   if (gravity_) gravity_->setup(store_, scene_);
   if (hydro_) {
@@ -357,7 +364,75 @@ void Simulation::setup_components() {
   for (auto& a : analyses_) a.pass->setup(store_, scene_);
 }
 
-void Simulation::compute_rates(const sdk::StepInfo& step) {
+namespace {
+bool all_finite(sdk::ConstVec3Span x) {
+  bool finite = true;
+#pragma omp parallel for schedule(static) reduction(&& : finite) if (x.n >= 4096)
+  for (std::size_t i = 0; i < x.n; ++i) finite = finite && std::isfinite(x.x[i] + x.y[i] + x.z[i]);
+  return finite;
+}
+}  // namespace
+
+const sdk::Octree* Simulation::update_index(std::int64_t step) {
+  if (!rates_use_index_ && !passes_use_index_) return nullptr;
+  PhaseTimer timer(timings_, "index");
+  const sdk::ConstVec3Span x = std::as_const(store_).get(field::position);
+  if (!all_finite(x)) return nullptr;
+  if (!index_matches_store_ || index_.size() != x.n || step % tree_rebuild_every_ == 0) {
+    index_.build(x, tree_leaf_size_);
+    ++index_builds_;
+    index_matches_store_ = true;
+    // Locality: consecutive tree places whose particles lie far apart in the store. Far means
+    // more than two leaves' worth: a Morton-sorted store keeps a leaf and its siblings together.
+    const auto order = index_.order();
+    std::size_t far = 0;
+    for (std::size_t k = 1; k < order.size(); ++k) {
+      const std::int64_t d = static_cast<std::int64_t>(order[k]) - static_cast<std::int64_t>(order[k - 1]);
+      far += d > 32 || d < -32;
+    }
+    resort_pending_ = morton_resort_ && order.size() > 1 && 5 * far > order.size() - 1;
+  } else {
+    index_.refit(x);
+    ++index_refits_;
+  }
+  return &index_;
+}
+
+const sdk::Octree* Simulation::index_now() {
+  if (!passes_use_index_) return nullptr;
+  const sdk::ConstVec3Span x = std::as_const(store_).get(field::position);
+  // Without rates that keep it current, the index is built for the passes each time.
+  if (!rates_use_index_ || !index_matches_store_ || index_.size() != x.n) return update_index(0);
+  PhaseTimer timer(timings_, "index");
+  if (!all_finite(x)) return nullptr;
+  index_.refit(x);
+  ++index_refits_;
+  return &index_;
+}
+
+bool Simulation::resort_if_decayed() {
+  if (!resort_pending_ || store_.size() < 2 || !all_finite(std::as_const(store_).get(field::position))) return false;
+  PhaseTimer timer(timings_, "index");
+  // The order of the positions as they are now (not of the last build, which a refit may have
+  // aged): a restart that re-sorts here gives the same store as the run that was not stopped.
+  index_.build(std::as_const(store_).get(field::position), tree_leaf_size_);
+  ++index_builds_;
+  ++resorts_;
+  const auto order = index_.order();
+  store_.permute(std::vector<std::size_t>(order.begin(), order.end()));  // place k <- particle order[k]
+  resort_pending_ = false;
+  index_matches_store_ = false;
+  return true;
+}
+
+void Simulation::compute_rates(const sdk::StepInfo& at) {
+  sdk::StepInfo step = at;
+  if (rates_use_index_) {
+    step.tree = update_index(at.step);
+    // A position is not finite: no component can search; the guard, which runs next, stops
+    // the run naming the particle.
+    if (!step.tree) return;
+  }
   const sdk::Vec3Span a = rate_fields_.get(store_).acceleration;
   if (step.all_active()) {
     std::fill_n(a.x, a.n, 0.0);

@@ -6,6 +6,7 @@
 #include "ejecta/core/plugin_loader.hpp"
 #include "ejecta/core/simulation.hpp"
 #include "ejecta/sdk/abi.hpp"
+#include "ejecta/sdk/octree.hpp"
 #include "ejecta/sdk/sdk_build.hpp"
 
 namespace ejecta::io {
@@ -76,6 +77,13 @@ void ManifestSink::write(const std::string& status, const core::RunEnded* end) c
   // Particles whose rates were computed, summed over this process's steps (a restarted run
   // counts from its restart).
   j["particle_updates"] = particle_updates_;
+  // The one spatial index: how often it was built and refitted, how often the store was
+  // re-sorted into its Morton order, and every tree this process built (the index's builds
+  // and any a component made of its own, which should be none).
+  j["spatial_index"] = {{"builds", sim_.index_builds()},
+                        {"refits", sim_.index_refits()},
+                        {"store_resorts", sim_.resorts()},
+                        {"trees_built_by_process", sdk::Octree::builds()}};
   if (end) {
     j["end"] = {{"step", end->step.step}, {"time", end->step.time}, {"reason", end->reason}};
   }

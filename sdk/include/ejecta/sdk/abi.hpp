@@ -21,7 +21,9 @@
 // 7.0: individual time steps: StepInfo names the active particles, Gravity and Hydro say
 // whether they compute for a subset (computes_subsets), TimestepCriterion::vote_each gives one
 // step per particle, Hydro::neighbours exposes the last lists (the time-bin limiter).
-#define EJECTA_ABI_MAJOR 7
+// 8.0: one spatial index: StepInfo carries the simulation's octree (StepInfo::tree), Octree
+// counts its builds (build_id, builds), sdk::TreeNeighbours searches it.
+#define EJECTA_ABI_MAJOR 8
 #define EJECTA_ABI_MINOR 0
 
 #define EJECTA_STR2_(x) #x

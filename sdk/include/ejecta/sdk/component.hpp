@@ -10,6 +10,8 @@
 
 namespace ejecta::sdk {
 
+class Octree;  // octree.hpp
+
 // Facts about the scene that components may need at setup.
 struct SceneInfo {
   double spacing = 0.0;       // smallest initial node spacing of any body [m]
@@ -35,6 +37,13 @@ struct StepInfo {
   // accelerations alone; every other particle keeps what it has). Empty: every particle.
   std::span<const std::uint32_t> active;
   bool all_active() const { return active.empty(); }
+  // The simulation's one spatial index (DESIGN.md): a Morton-ordered octree over every
+  // particle's current position, built or refitted by the core once per rate evaluation
+  // (run.tree_leaf_size, run.tree_rebuild_every) and before analysis passes run. Components
+  // search through it (tree_neighbours.hpp, a tree walk) instead of building their own; null
+  // when a caller outside a run (a test, a benchmark) provides none, and then a component
+  // builds its own.
+  const Octree* tree = nullptr;
 };
 
 class EJECTA_API Component {
@@ -55,6 +64,10 @@ class EJECTA_API Component {
   // A one-line summary of any approximation in effect, for the run manifest ("" if none); the
   // manifest prefixes it with the component's kind and name.
   virtual std::string approximations() const { return {}; }
+  // True when the component searches the simulation's one spatial index (StepInfo::tree): the
+  // core builds the index only for a scene with such a component ("model only what a scene
+  // requires").
+  virtual bool uses_index() const { return false; }
 };
 
 }  // namespace ejecta::sdk

@@ -37,6 +37,12 @@ class EJECTA_API Octree {
   std::size_t size() const { return order_.size(); }  // particles
   std::size_t nodes() const { return count_.size(); }
   int leaf_size() const { return leaf_size_; }
+  // Unique to this build among every build in the process (0 before the first): a cache of
+  // data derived from the topology (target groups) compares it. refit() keeps it.
+  std::uint64_t build_id() const { return build_id_; }
+  // How many trees build() has made in this process so far, all objects together (a test
+  // counts the builds of a step: the simulation's one index should be the only one).
+  static std::uint64_t builds();
 
   // Tree order: order()[k] is the particle index at place k; rank()[i] the place of particle i.
   std::span<const std::uint32_t> order() const { return order_; }
@@ -75,6 +81,7 @@ class EJECTA_API Octree {
   void fit_boxes();
 
   int leaf_size_ = 8;
+  std::uint64_t build_id_ = 0;
   std::vector<std::uint64_t> keys_;  // sorted
   std::vector<std::uint64_t> keys_scratch_;   // the radix sort's other buffers, kept between builds
   std::vector<std::uint32_t> order_scratch_;

@@ -14,6 +14,7 @@
 #include "ejecta/sdk/analysis.hpp"
 #include "ejecta/sdk/gravity.hpp"
 #include "ejecta/sdk/hydro.hpp"
+#include "ejecta/sdk/octree.hpp"
 #include "ejecta/sdk/particles.hpp"
 #include "ejecta/sdk/placer.hpp"
 #include "ejecta/sdk/timestep.hpp"
@@ -86,8 +87,38 @@ class Simulation {
   void setup_components();
   // Zeroes the accelerations and gathers every physics component's rates (of the particles
   // step.active names, when it names any: individual time steps).
+  // Builds (or refits) the one spatial index first and hands it to the components in
+  // StepInfo::tree.
   void compute_rates(const sdk::StepInfo& step);
   Totals totals() const;
+
+  // The one spatial index (DESIGN.md): a Morton-ordered octree over the store's positions,
+  // leaf size run.tree_leaf_size, kept only when a component of the scene uses it
+  // (Component::uses_index). update_index() rebuilds it on steps that are multiples of
+  // run.tree_rebuild_every (by step number, so a run and its restart agree) and whenever it does
+  // not match the store, and refits it otherwise; compute_rates() calls it. index_now() refits
+  // it to the positions as they are (analysis passes, after the kicks). Both return null when
+  // no component uses the index or a position is not finite (the guard then stops the run
+  // with the particle named).
+  const sdk::Octree* update_index(std::int64_t step);
+  const sdk::Octree* index_now();
+  // Counts for the manifest: builds and refits of the index, re-sorts of the store.
+  std::int64_t index_builds() const { return index_builds_; }
+  std::int64_t index_refits() const { return index_refits_; }
+  std::int64_t resorts() const { return resorts_; }
+  bool rates_use_index() const { return rates_use_index_; }
+  bool passes_use_index() const { return passes_use_index_; }
+  // With run.morton_resort, re-sorts the store into the index's Morton order when the last
+  // build found locality decayed (more than a fifth of consecutive tree places more than 32
+  // apart in the store). Call it only where nothing holds per-particle state by store index
+  // (a step or block boundary, before the next rates). The order is that of the positions
+  // then (a build of its own), and the index is rebuilt at the next update. True when it
+  // re-sorted.
+  bool resort_if_decayed();
+  // Whether the last build asked for a re-sort, for the checkpoint (a restart then re-sorts
+  // where the uninterrupted run would).
+  bool resort_pending() const { return resort_pending_; }
+  void set_resort_pending(bool pending) { resort_pending_ = pending; }
   // The resolution length offered to timestep criteria: the smallest smoothing length with
   // hydro, else the gravitational softening, else the node spacing.
   double length_scale() const;
@@ -117,6 +148,14 @@ class Simulation {
   double impact_node_mass_ratio_ = 0.0;
   std::vector<UsedComponent> used_;
   std::map<std::string, double> timings_;
+  sdk::Octree index_;
+  int tree_leaf_size_ = 16;
+  std::int64_t tree_rebuild_every_ = 1;
+  bool morton_resort_ = true;
+  bool index_matches_store_ = false;  // false after a re-sort or a restore
+  bool rates_use_index_ = false, passes_use_index_ = false;
+  bool resort_pending_ = false;
+  std::int64_t index_builds_ = 0, index_refits_ = 0, resorts_ = 0;
   // The fields compute_rates() and totals() read every step, resolved once per layout.
   struct RateFields {
     sdk::Vec3Span acceleration;
