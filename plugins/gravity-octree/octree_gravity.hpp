@@ -46,7 +46,7 @@ struct OctreeOptions {
   int group_size = 64;
   // Only for a tree of its own, when the caller gives none (StepInfo::tree: a test, a
   // benchmark); in a run the core's index has run.tree_leaf_size and run.tree_rebuild_every.
-  int leaf_size = 16;
+  int leaf_size = 32;
   int rebuild_every = 1;
 };
 

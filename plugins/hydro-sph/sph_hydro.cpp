@@ -185,7 +185,7 @@ void SphHydro::constrain(sdk::ParticleStore& store) {
 // the edge and gathered again in the next round.
 const sdk::Octree& SphHydro::tree_for(const sdk::StepInfo& step, sdk::ConstVec3Span x) {
   if (step.tree && step.tree->size() == x.n) return *step.tree;
-  own_tree_.build(x, 16);
+  own_tree_.build(x, 32);
   return own_tree_;
 }
 

@@ -113,16 +113,25 @@ void BM_OctreeForces(benchmark::State& state) {
   const double theta = static_cast<double>(state.range(1)) / 10.0;
   sdk::ParticleStore store;
   std::vector<std::pair<std::string, sdk::ParamValue>> o{{"theta", theta}};
-  // Tuning knobs: EJECTA_BENCH_LEAF, EJECTA_BENCH_GROUP override leaf_size and group_size.
-  if (const char* v = std::getenv("EJECTA_BENCH_LEAF")) o.push_back({"leaf_size", std::int64_t{std::atoi(v)}});
+  // Tuning knobs: EJECTA_BENCH_LEAF (the index's leaf size, run.tree_leaf_size; default 32 as
+  // in a run) and EJECTA_BENCH_GROUP (group_size).
+  int leaf = 32;
+  if (const char* v = std::getenv("EJECTA_BENCH_LEAF")) leaf = std::atoi(v);
   if (const char* v = std::getenv("EJECTA_BENCH_GROUP")) o.push_back({"group_size", std::int64_t{std::atoi(v)}});
   auto solver = make<plugins::gravity_octree::OctreeGravity>(store, o);
   fill_sphere(store, n);
   solver->setup(store, sdk::SceneInfo{});
+  // As in a run: the core builds the one index each step and hands it over (timed with the
+  // forces, as the solver's own build was).
+  sdk::Octree tree;
+  sdk::StepInfo step;
   for (auto _ : state) {
-    solver->compute(store, {});
+    tree.build(std::as_const(store).vec3("position"), leaf);
+    step.tree = &tree;
+    solver->compute(store, step);
     benchmark::DoNotOptimize(store.real("potential").data());
   }
+  state.counters["leaf"] = leaf;
   std::vector<std::size_t> sample;
   const auto& ref = exact(n, sample);
   double e2 = 0;

@@ -166,7 +166,7 @@ int run(const Args& a) {
   const bool have_first = fs::is_regular_file(first, ec) && !fs::equivalent(first, path, ec);
   // One index for every pass, as in a run (StepInfo::tree).
   sdk::Octree index;
-  index.build(std::as_const(store).get(sdk::field::position), 16);
+  index.build(std::as_const(store).get(sdk::field::position), 32);  // run.tree_leaf_size's default
   sdk::StepInfo step{snap.step, snap.time, 0.0, {}};
   step.tree = &index;
   if (have_first) {

@@ -152,7 +152,7 @@ CoreSection run_section() {
   p.integer("tree_leaf_size",
             "Largest number of particles in a leaf of the simulation's one octree (shared by hydro's neighbour "
             "search, octree gravity and the analysis passes)")
-      .def(std::int64_t{16}).min(1).max(1024);
+      .def(std::int64_t{32}).min(1).max(1024);
   p.integer("tree_rebuild_every",
             "Steps between rebuilds of the octree; in between it is refitted (boxes recomputed for the new "
             "positions, order kept). 1: rebuild every step")

@@ -6,6 +6,7 @@
 #include <limits>
 #include <numeric>
 #include <string>
+#include <utility>
 
 #include <omp.h>
 
@@ -18,6 +19,8 @@ namespace {
 // Below this many targets the search runs on one thread (no fork and join for the handful of
 // particles a sub-step of individual time steps may have active).
 constexpr std::size_t kThreaded = 256;
+// Candidates tested at a time, per leaf.
+constexpr std::uint32_t kChunk = 64;
 
 // The gap between [a0, a1] and [b0, b1] along one axis (0 when they overlap); along a periodic
 // axis of length L the nearest of the images a + {-L, 0, L}.
@@ -34,6 +37,15 @@ inline double gap(double a0, double a1, double b0, double b1, bool periodic, dou
 }
 
 }  // namespace
+
+void TreeNeighbours::Buffer::reserve_more(std::size_t extra) {
+  if (size + extra <= capacity) return;
+  const std::size_t grown = std::max(size + extra, 2 * capacity);
+  std::unique_ptr<std::uint32_t[]> bigger(new std::uint32_t[grown]);
+  std::copy(data.get(), data.get() + size, bigger.get());
+  data = std::move(bigger);
+  capacity = grown;
+}
 
 void TreeNeighbours::gather(const Octree& tree, std::span<const double> radius, std::span<const std::uint32_t> rows,
                             NeighbourList& out, const Domain& domain) {
@@ -57,8 +69,10 @@ void TreeNeighbours::search(const Octree& tree, std::span<const double> radius, 
   const bool all = rows.empty();
   const std::size_t nrows = all ? n : rows.size();
   out.offset.assign(nrows + 1, 0);
-  out.index.clear();
-  if (n == 0 || nrows == 0) return;
+  if (n == 0 || nrows == 0) {
+    out.index.clear();
+    return;
+  }
   for (const std::uint32_t i : rows)
     if (i >= n) throw RuntimeError("TreeNeighbours: row " + std::to_string(i) + " of " + std::to_string(n) + " particles");
 
@@ -156,7 +170,7 @@ void TreeNeighbours::search(const Octree& tree, std::span<const double> radius, 
     const int thread = omp_get_thread_num();
     auto& buf = local_[static_cast<std::size_t>(thread)];
     auto& cand = cand_[static_cast<std::size_t>(thread)];
-    buf.clear();
+    buf.size = 0;
 #pragma omp for schedule(dynamic, 4)
     for (std::int64_t gi = 0; gi < ngroups; ++gi) {
       const std::uint32_t t0 = tfirst_[static_cast<std::size_t>(gi)], t1 = tfirst_[static_cast<std::size_t>(gi) + 1];
@@ -199,7 +213,7 @@ void TreeNeighbours::search(const Octree& tree, std::span<const double> radius, 
       for (std::uint32_t t = t0; t < t1; ++t) {
         const std::uint32_t p = targets_[t];
         const std::uint32_t row = row_of_target_[t];
-        const std::size_t begin = buf.size();
+        const std::size_t begin = buf.size;
         row_thread_[row] = static_cast<std::uint32_t>(thread);
         row_begin_[row] = static_cast<std::int64_t>(begin);
         const double xp = tx[p], yp = ty[p], zp = tz[p], rp = rt[p];
@@ -207,8 +221,8 @@ void TreeNeighbours::search(const Octree& tree, std::span<const double> radius, 
           out.offset[row + 1] = 0;
           continue;
         }
-        buf.resize(begin + most);
-        std::uint32_t* to = buf.data() + begin;
+        buf.reserve_more(most);
+        std::uint32_t* to = buf.data.get() + begin;
         std::size_t found = 0;
         for (const std::uint32_t c : cand) {
           const double* blo = tree.box_lo(c);
@@ -219,28 +233,38 @@ void TreeNeighbours::search(const Octree& tree, std::span<const double> radius, 
           double rc = rp;
           if constexpr (Symmetric) rc = std::max(rc, reach[c]);
           if (gx * gx + gy * gy + gz * gz >= rc * rc) continue;
-          const std::uint32_t k0 = tree.first(c), k1 = k0 + tree.count(c);
-          for (std::uint32_t k = k0; k < k1; ++k) {
-            double dx = tx[k] - xp, dy = ty[k] - yp, dz = tz[k] - zp;
-            if constexpr (Periodic) domain.nearest_image(dx, dy, dz);
-            const double d2 = dx * dx + dy * dy + dz * dz;
-            double r = rp;
-            if constexpr (Symmetric) r = std::max(r, rt[k]);
-            to[found] = k;
-            found += static_cast<std::size_t>(d2 < r * r) & static_cast<std::size_t>(k != p);
+          // In chunks: the separations and tests first, in a loop the compiler vectorises,
+          // then the entries kept written out.
+          const std::uint32_t k1 = tree.first(c) + tree.count(c);
+          for (std::uint32_t k0 = tree.first(c); k0 < k1; k0 += kChunk) {
+            const std::uint32_t m = std::min<std::uint32_t>(kChunk, k1 - k0);
+            std::int64_t keep[kChunk];
+            for (std::uint32_t j = 0; j < m; ++j) {
+              double dx = tx[k0 + j] - xp, dy = ty[k0 + j] - yp, dz = tz[k0 + j] - zp;
+              if constexpr (Periodic) domain.nearest_image(dx, dy, dz);
+              const double d2 = dx * dx + dy * dy + dz * dz;
+              double r = rp;
+              if constexpr (Symmetric) r = std::max(r, rt[k0 + j]);
+              keep[j] = d2 < r * r;
+            }
+            if (p >= k0 && p < k0 + m) keep[p - k0] = 0;  // not itself
+            for (std::uint32_t j = 0; j < m; ++j) {
+              to[found] = k0 + j;
+              found += static_cast<std::size_t>(keep[j]);
+            }
           }
         }
-        buf.resize(begin + found);
+        buf.size = begin + found;
         out.offset[row + 1] = static_cast<std::int64_t>(found);
       }
     }
   }
   std::partial_sum(out.offset.begin(), out.offset.end(), out.offset.begin());
-  out.index.resize(static_cast<std::size_t>(out.offset.back()));
+  out.index.resize(static_cast<std::size_t>(out.offset.back()));  // not cleared first: no zero fill of what is kept
   // Into place, as store indices.
 #pragma omp parallel for schedule(static) if (threaded)
   for (std::size_t row = 0; row < nrows; ++row) {
-    const std::uint32_t* from = local_[row_thread_[row]].data() + row_begin_[row];
+    const std::uint32_t* from = local_[row_thread_[row]].data.get() + row_begin_[row];
     std::uint32_t* to = out.index.data() + out.offset[row];
     const std::int64_t count = out.offset[row + 1] - out.offset[row];
     for (std::int64_t s = 0; s < count; ++s) to[s] = order[from[s]];

@@ -16,6 +16,7 @@
 // store is itself kept in Morton order (the scheduler re-sorts it), so the two mostly agree and
 // the lists read memory forward. The lists are the same for any thread count.
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -54,8 +55,15 @@ class EJECTA_API TreeNeighbours {
   std::uint64_t groups_build_ = 0;  // Octree::build_id() the groups were made for
   // The rows' tree places, grouped: group g's targets are targets_[tfirst_[g] .. tfirst_[g + 1]).
   std::vector<std::uint32_t> targets_, row_of_target_, tfirst_, tgroup_;
+  // A growable buffer that does not zero what it adds (a row's room is written before it is
+  // known how much of it is used).
+  struct Buffer {
+    std::unique_ptr<std::uint32_t[]> data;
+    std::size_t size = 0, capacity = 0;
+    void reserve_more(std::size_t extra);
+  };
   // Per thread: the rows' entries (tree places) as found; per row: where they are.
-  std::vector<std::vector<std::uint32_t>> local_;
+  std::vector<Buffer> local_;
   std::vector<std::vector<std::uint32_t>> cand_;
   std::vector<std::uint32_t> row_thread_;
   std::vector<std::int64_t> row_begin_;

@@ -149,7 +149,7 @@ class Simulation {
   std::vector<UsedComponent> used_;
   std::map<std::string, double> timings_;
   sdk::Octree index_;
-  int tree_leaf_size_ = 16;
+  int tree_leaf_size_ = 32;
   std::int64_t tree_rebuild_every_ = 1;
   bool morton_resort_ = true;
   bool index_matches_store_ = false;  // false after a re-sort or a restore
