@@ -221,7 +221,7 @@ void BM_NeighbourBuildSymmetric(benchmark::State& state) {
 }
 BENCHMARK(BM_NeighbourBuildSymmetric)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
-// The same lists from the simulation's one index: the octree build (leaf size 16, as the
+// The same lists from the simulation's one index: the octree build (leaf size 32, as the
 // scheduler builds it) and the grouped tree search (tree_neighbours.hpp).
 void BM_TreeBuildGather(benchmark::State& state) {
   Particles& p = particles();
@@ -229,7 +229,7 @@ void BM_TreeBuildGather(benchmark::State& state) {
   sdk::TreeNeighbours search;
   sdk::NeighbourList list;
   for (auto _ : state) {
-    tree.build(p.positions(), 16);
+    tree.build(p.positions(), 32);
     search.gather(tree, p.radius, {}, list, p.domain);
     benchmark::DoNotOptimize(list.index.data());
   }
@@ -247,7 +247,7 @@ void BM_TreeBuildSymmetric(benchmark::State& state) {
   sdk::TreeNeighbours search;
   sdk::NeighbourList list;
   for (auto _ : state) {
-    tree.build(p.positions(), 16);
+    tree.build(p.positions(), 32);
     search.symmetric(tree, p.radius, {}, list, p.domain);
     benchmark::DoNotOptimize(list.index.data());
   }

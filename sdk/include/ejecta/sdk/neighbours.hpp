@@ -8,9 +8,10 @@
 // near the typical radius are fastest). The lists are compressed (CSR), built in parallel, with
 // ascending indices, the same for any thread count.
 //
-// Nothing here reorders the store, and nothing in the core does today: morton_keys() and
-// morton_order() (below) give the Z-order a caller may apply with ParticleStore::permute to keep
-// neighbours close in memory. (The octree, octree.hpp, sorts its own copy of the positions.)
+// In a run, hydro searches the simulation's one octree instead (tree_neighbours.hpp); this grid
+// serves tools (placement quality) and is the benchmark's reference. Nothing here reorders the
+// store (the scheduler keeps it in the octree's Morton order: run.morton_resort); morton_keys()
+// and morton_order() (below) give a Z-order a caller may apply with ParticleStore::permute.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -21,8 +22,9 @@
 
 namespace ejecta::sdk {
 
-// Neighbours of particle i: index[offset[i]] .. index[offset[i + 1] - 1], ascending. 64-bit
-// offsets: pair counts pass 2^31 long before particle counts do.
+// Neighbours of particle i: index[offset[i]] .. index[offset[i + 1] - 1], in the order of the
+// search that made the list (NeighbourSearch: ascending index; TreeNeighbours: tree order).
+// 64-bit offsets: pair counts pass 2^31 long before particle counts do.
 struct NeighbourList {
   std::vector<std::int64_t> offset;  // size n + 1
   std::vector<std::uint32_t> index;

@@ -1,6 +1,7 @@
 #pragma once
-// The core's octree over particle positions, used by plugins through this header (octree
-// gravity; the analysis passes' friends-of-friends clumps and tree potential). Particles are
+// The core's octree over particle positions, used by plugins through this header. In a run it
+// is the simulation's one spatial index (StepInfo::tree), searched by hydro (tree_neighbours.hpp),
+// octree gravity and the analysis passes' friends-of-friends clumps and tree potential. Particles are
 // sorted by their 63-bit Morton key within the bounding cube, so every node owns a contiguous
 // range of the sorted ("tree") order and a subtree is a contiguous range of nodes:
 //

@@ -98,8 +98,8 @@ class EJECTA_API ParticleStore {
   std::span<double> component(std::string_view name, int c);
   std::span<const double> component(std::string_view name, int c) const;
 
-  // Applies new_index -> old_index to every field, in place (a Morton order, say: morton_order()
-  // in neighbours.hpp; nothing in the core reorders the store today).
+  // Applies new_index -> old_index to every field, in place (a Morton order: the scheduler
+  // re-sorts the store into the one octree's order at step boundaries, run.morton_resort).
   void permute(const std::vector<std::size_t>& order);
 
   // Bytes held by allocated fields (for the run manifest).
