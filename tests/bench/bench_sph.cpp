@@ -223,40 +223,28 @@ BENCHMARK(BM_NeighbourBuildSymmetric)->Unit(benchmark::kMillisecond)->UseRealTim
 
 // The same lists from the simulation's one index: the octree build (leaf size 32, as the
 // scheduler builds it) and the grouped tree search (tree_neighbours.hpp).
-void BM_TreeBuildGather(benchmark::State& state) {
+template <bool Symmetric>
+void tree_build_and_search(benchmark::State& state) {
   Particles& p = particles();
   sdk::Octree tree;
   sdk::TreeNeighbours search;
   sdk::NeighbourList list;
   for (auto _ : state) {
     tree.build(p.positions(), 32);
-    search.gather(tree, p.radius, {}, list, p.domain);
+    if (Symmetric) search.symmetric(tree, p.radius, {}, list, p.domain);
+    else search.gather(tree, p.radius, {}, list, p.domain);
     benchmark::DoNotOptimize(list.index.data());
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * list.pairs());
-  state.SetLabel("octree build + gather, items = list entries");
+  state.SetLabel(Symmetric ? "octree build + symmetric, items = list entries (ordered pairs)"
+                           : "octree build + gather, items = list entries");
   state.counters["pairs_per_s"] =
       benchmark::Counter(static_cast<double>(list.pairs()), benchmark::Counter::kIsIterationInvariantRate);
   common_counters(state, p, list);
 }
+void BM_TreeBuildGather(benchmark::State& state) { tree_build_and_search<false>(state); }
+void BM_TreeBuildSymmetric(benchmark::State& state) { tree_build_and_search<true>(state); }
 BENCHMARK(BM_TreeBuildGather)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
-
-void BM_TreeBuildSymmetric(benchmark::State& state) {
-  Particles& p = particles();
-  sdk::Octree tree;
-  sdk::TreeNeighbours search;
-  sdk::NeighbourList list;
-  for (auto _ : state) {
-    tree.build(p.positions(), 32);
-    search.symmetric(tree, p.radius, {}, list, p.domain);
-    benchmark::DoNotOptimize(list.index.data());
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * list.pairs());
-  state.SetLabel("octree build + symmetric, items = list entries (ordered pairs)");
-  state.counters["pairs_per_s"] =
-      benchmark::Counter(static_cast<double>(list.pairs()), benchmark::Counter::kIsIterationInvariantRate);
-  common_counters(state, p, list);
-}
 BENCHMARK(BM_TreeBuildSymmetric)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 }  // namespace

@@ -9,8 +9,10 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <gtest/gtest.h>
 
 #include "ejecta/sdk/domain.hpp"
+#include "ejecta/sdk/neighbours.hpp"
 #include "ejecta/sdk/fields.hpp"
 #include "ejecta/sdk/particles.hpp"
 
@@ -100,6 +102,30 @@ inline Domain box(bool px, bool py, bool pz, Eigen::Vector3d lower, Eigen::Vecto
   d.periodic[2] = pz;
   for (int k = 0; k < 3; ++k) d.lower[k] = lower[k], d.upper[k] = upper[k];
   return d;
+}
+
+// The rows of `sub` (row k for particle rows[k]) are rows rows[k] of `full`, entry for entry.
+inline void expect_rows_match(const NeighbourList& full, const std::vector<std::uint32_t>& rows,
+                              const NeighbourList& sub, int threads) {
+  ASSERT_EQ(sub.size(), rows.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const std::uint32_t i = rows[k];
+    const std::vector<std::uint32_t> want(full.index.begin() + full.offset[i], full.index.begin() + full.offset[i + 1]);
+    const std::vector<std::uint32_t> got(sub.index.begin() + sub.offset[k], sub.index.begin() + sub.offset[k + 1]);
+    ASSERT_EQ(got, want) << "row of particle " << i << " with " << threads << " threads";
+  }
+}
+
+// Every 211th and every 3rd particle from the 5th: a handful of rows (searched row by row) and
+// a third of them (the threaded path).
+inline std::vector<std::vector<std::uint32_t>> subsets(std::size_t n) {
+  std::vector<std::vector<std::uint32_t>> out;
+  for (std::size_t stride : {211u, 3u}) {
+    std::vector<std::uint32_t> rows;
+    for (std::size_t i = 5; i < n; i += stride) rows.push_back(static_cast<std::uint32_t>(i));
+    out.push_back(rows);
+  }
+  return out;
 }
 
 }  // namespace neighbour_clouds

@@ -140,22 +140,14 @@ TEST(NeighbourSearch, SymmetricRowsOfASubsetMatchTheFullLists) {
   grid.build(x, 0.1);
   NeighbourList full;
   grid.symmetric(x, c.radius, full);
-  for (std::size_t stride : {211u, 3u}) {  // 15 rows (row by row), 1000 rows (copied out)
-    SCOPED_TRACE("every " + std::to_string(stride) + "th particle");
-    std::vector<std::uint32_t> rows;
-    for (std::size_t i = 5; i < x.n; i += stride) rows.push_back(static_cast<std::uint32_t>(i));
+  for (const auto& rows : subsets(x.n)) {
+    SCOPED_TRACE(std::to_string(rows.size()) + " rows");
     const int threads = omp_get_max_threads();
     for (int t : {1, std::max(2, threads)}) {
       omp_set_num_threads(t);
       NeighbourList sub;
       grid.symmetric(x, c.radius, rows, sub);
-      ASSERT_EQ(sub.size(), rows.size());
-      for (std::size_t k = 0; k < rows.size(); ++k) {
-        const std::uint32_t i = rows[k];
-        const std::vector<std::uint32_t> want(full.index.begin() + full.offset[i], full.index.begin() + full.offset[i + 1]);
-        const std::vector<std::uint32_t> got(sub.index.begin() + sub.offset[k], sub.index.begin() + sub.offset[k + 1]);
-        ASSERT_EQ(got, want) << "row of particle " << i << " with " << t << " threads";
-      }
+      expect_rows_match(full, rows, sub, t);
     }
     omp_set_num_threads(threads);
   }
