@@ -3,6 +3,8 @@
 // every tree the process built), and the store is re-sorted into the octree's Morton order.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "ejecta/sdk/octree.hpp"
@@ -52,9 +54,9 @@ TEST(OneIndex, HydroGravityAndThePassesShareOneTreeBuiltOncePerStep) {
   EXPECT_EQ(index["builds"], 7) << index.dump();
   EXPECT_EQ(index["trees_built_by_process"], index["builds"]) << index.dump();
   EXPECT_EQ(index["store_resorts"], 0) << index.dump();
-  // The passes see the index refitted to the positions after the kicks: at their start and
-  // after every step (both passes share one refit per step).
-  EXPECT_GE(index["refits"].get<int>(), 6) << index.dump();
+  // The passes see the index refitted to the positions after the kicks: once at their start
+  // and once after every step, both passes sharing it.
+  EXPECT_EQ(index["refits"], 7) << index.dump();
   // And the passes did run, on that index.
   EXPECT_TRUE(fs::exists(out / "analysis" / "clumps.json"));
   EXPECT_TRUE(fs::exists(out / "analysis" / "bound-mass.json"));
@@ -69,6 +71,12 @@ TEST(OneIndex, TheIndexIsRefittedBetweenRebuildsWhenAsked) {
   // Built at t = 0 (step 0) and at steps 3 and 6; refitted at steps 1, 2, 4 and 5.
   EXPECT_EQ(index["builds"], 3) << index.dump();
   EXPECT_EQ(index["trees_built_by_process"], 3) << index.dump();
+  // The manifest names the refits as an approximation in effect.
+  const json approximations = manifest(out)["approximations"];
+  EXPECT_NE(std::find(approximations.begin(), approximations.end(),
+                      "spatial index: rebuilt every 3 steps (refitted in between)"),
+            approximations.end())
+      << approximations.dump();
 }
 
 TEST(OneIndex, TheStoreIsInMortonOrderAfterAResort) {

@@ -231,6 +231,10 @@ std::string Scheduler::run_analyses(const sdk::StepInfo& now, bool at_start, boo
                                     std::int64_t previous_step) {
   auto& passes = sim_.analyses();
   std::string stop;
+  // The one index at the current positions, refitted once for every pass due now (and only
+  // when one is).
+  bool have_index = false;
+  const sdk::Octree* index = nullptr;
   for (std::size_t a = 0; a < passes.size(); ++a) {
     const AnalysisSpec& spec = passes[a].spec;
     bool due = (at_start && (spec.at == "start" || spec.at == "both")) ||
@@ -246,11 +250,12 @@ std::string Scheduler::run_analyses(const sdk::StepInfo& now, bool at_start, boo
     }
     if (!due || last_run_step_[a] == now.step) continue;  // once per state: `both` and a cadence may coincide
     last_run_step_[a] = now.step;
+    if (!have_index) index = sim_.index_now(), have_index = true;
     sdk::AnalysisResult result;
     {
       PhaseTimer timer(sim_.timings(), "analysis");
       sdk::AnalysisContext context{now, sim_.scene()};
-      context.step.tree = sim_.index_now();  // the passes search the one index too
+      context.step.tree = index;  // the passes search the one index too
       result = passes[a].pass->analyse(sim_.store(), context);
     }
     for (const auto& w : result.warnings) sdk::log::warn("analysis." + spec.pass.name + ": " + w);

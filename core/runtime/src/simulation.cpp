@@ -491,6 +491,9 @@ std::vector<std::string> Simulation::approximations() const {
     add("eos." + scenario_.materials[k].eos.name + " (material " + scenario_.materials[k].name + ")", *eos_[k]);
   for (const auto& a : analyses_)
     if (a.pass) add("analysis." + a.spec.pass.name, *a.pass);
+  if (tree_rebuild_every_ > 1 && (rates_use_index_ || passes_use_index_))
+    out.push_back("spatial index: rebuilt every " + std::to_string(tree_rebuild_every_) +
+                  " steps (refitted in between)");
   return out;
 }
 

@@ -119,7 +119,6 @@ void TreeNeighbours::search(const Octree& tree, std::span<const double> radius, 
   targets_.clear();
   row_of_target_.clear();
   tfirst_.clear();
-  tgroup_.clear();
   if (all) {
     targets_.resize(n);
     row_of_target_.resize(n);
@@ -127,30 +126,24 @@ void TreeNeighbours::search(const Octree& tree, std::span<const double> radius, 
       targets_[k] = static_cast<std::uint32_t>(k);
       row_of_target_[k] = order[k];
     }
-    for (std::size_t g = 0; g < groups_.size(); ++g) {
-      tfirst_.push_back(groups_[g].first);
-      tgroup_.push_back(static_cast<std::uint32_t>(g));
-    }
+    for (const Octree::Group& g : groups_) tfirst_.push_back(g.first);
   } else {
     std::vector<std::uint64_t> placed(nrows);  // (place, row) packed, sorted by place
     for (std::size_t r = 0; r < nrows; ++r) placed[r] = (std::uint64_t{rank[rows[r]]} << 32) | r;
     std::sort(placed.begin(), placed.end());
     targets_.resize(nrows);
     row_of_target_.resize(nrows);
-    std::size_t g = 0;
+    std::size_t g = 0, last = groups_.size();  // the group of the previous target
     for (std::size_t t = 0; t < nrows; ++t) {
       const auto place = static_cast<std::uint32_t>(placed[t] >> 32);
       targets_[t] = place;
       row_of_target_[t] = static_cast<std::uint32_t>(placed[t] & 0xffffffffu);
       while (place >= groups_[g].first + groups_[g].count) ++g;
-      if (tgroup_.empty() || tgroup_.back() != g) {
-        tfirst_.push_back(static_cast<std::uint32_t>(t));
-        tgroup_.push_back(static_cast<std::uint32_t>(g));
-      }
+      if (g != last) tfirst_.push_back(static_cast<std::uint32_t>(t)), last = g;
     }
   }
   tfirst_.push_back(static_cast<std::uint32_t>(targets_.size()));
-  const std::int64_t ngroups = static_cast<std::int64_t>(tgroup_.size());
+  const std::int64_t ngroups = static_cast<std::int64_t>(tfirst_.size()) - 1;
 
   const int max_threads = omp_get_max_threads();
   if (local_.size() < static_cast<std::size_t>(max_threads)) local_.resize(static_cast<std::size_t>(max_threads));

@@ -54,7 +54,7 @@ class EJECTA_API TreeNeighbours {
   std::vector<Octree::Group> groups_;
   std::uint64_t groups_build_ = 0;  // Octree::build_id() the groups were made for
   // The rows' tree places, grouped: group g's targets are targets_[tfirst_[g] .. tfirst_[g + 1]).
-  std::vector<std::uint32_t> targets_, row_of_target_, tfirst_, tgroup_;
+  std::vector<std::uint32_t> targets_, row_of_target_, tfirst_;
   // A growable buffer that does not zero what it adds (a row's room is written before it is
   // known how much of it is used).
   struct Buffer {
