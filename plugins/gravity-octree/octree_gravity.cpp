@@ -11,6 +11,7 @@
 #include "ejecta/sdk/fields.hpp"
 #include "ejecta/sdk/format.hpp"
 #include "ejecta/sdk/gravity_sums.hpp"
+#include "ejecta/sdk/gravity_sums_avx512.hpp"
 
 namespace ejecta::plugins::gravity_octree {
 namespace {
@@ -33,32 +34,80 @@ struct Lists {
   }
 };
 
+// One group's targets and lists, as evaluate_group reads them.
+struct GroupWork {
+  const sdk::KernelTable* kernel;
+  gravity::Sources src;
+  gravity::Multipoles nodes;
+  bool quadrupole, uniform;
+  const double *x, *y, *z, *eps, *rs2;  // tree order
+  std::uint32_t first, count;
+  const std::uint32_t* targets;  // null: first .. first + count
+};
+
+inline gravity::Target target_of(const GroupWork& w, std::uint32_t k) {
+  const std::uint32_t p = w.targets ? w.targets[k] : w.first + k;  // tree order
+  gravity::Target t;
+  t.x = w.x[p];
+  t.y = w.y[p];
+  t.z = w.z[p];
+  t.eps = w.eps[p];
+  t.rs2 = w.rs2[p];
+  t.self = p;
+  return t;
+}
+
 // Sums for every target of one group against its lists, compiled for three x86-64 levels
-// (EJECTA_SIMD_CLONES) like gravity.direct's pair loop.
-EJECTA_SIMD_CLONES __attribute__((noinline)) void evaluate_group(
-    const sdk::KernelTable& kernel, const gravity::Sources& src, const gravity::Multipoles& nodes,
-    bool quadrupole, bool uniform, const double* x, const double* y, const double* z, const double* eps,
-    const double* rs2, std::uint32_t first, std::uint32_t count, const std::uint32_t* targets,
-    gravity::Sums* out) {
-  for (std::uint32_t k = 0; k < count; ++k) {
-    const std::uint32_t p = targets ? targets[k] : first + k;  // tree order
-    gravity::Target t;
-    t.x = x[p];
-    t.y = y[p];
-    t.z = z[p];
-    t.eps = eps[p];
-    t.rs2 = rs2[p];
-    t.self = p;
+// (EJECTA_SIMD_CLONES) like gravity.direct's pair loop; evaluate_group_avx512 below is the same
+// on AVX-512 CPUs, with 1/r from the hardware estimate (gravity_sums_avx512.hpp).
+EJECTA_SIMD_CLONES __attribute__((noinline)) void evaluate_group(const GroupWork& w, gravity::Sums* out) {
+  for (std::uint32_t k = 0; k < w.count; ++k) {
+    const gravity::Target t = target_of(w, k);
     gravity::Sums s;
-#define EJECTA_CALL(P)                                                    \
-  if (uniform) gravity::accumulate_softened<P, true>(kernel, src, 0, src.n, t, s); \
-  else gravity::accumulate_softened<P, false>(kernel, src, 0, src.n, t, s)
-    EJECTA_KERNEL_WIDTH_SWITCH(kernel, EJECTA_CALL)
+#define EJECTA_CALL(P)                                                                   \
+  if (w.uniform) gravity::accumulate_softened<P, true>(*w.kernel, w.src, 0, w.src.n, t, s); \
+  else gravity::accumulate_softened<P, false>(*w.kernel, w.src, 0, w.src.n, t, s)
+    EJECTA_KERNEL_WIDTH_SWITCH(*w.kernel, EJECTA_CALL)
 #undef EJECTA_CALL
-    if (quadrupole) gravity::accumulate_multipoles<true>(nodes, t, s);
-    else gravity::accumulate_multipoles<false>(nodes, t, s);
+    if (w.quadrupole) gravity::accumulate_multipoles<true>(w.nodes, t, s);
+    else gravity::accumulate_multipoles<false>(w.nodes, t, s);
     out[k] = s;
   }
+}
+
+#ifdef EJECTA_HAVE_AVX512_SUMS
+EJECTA_AVX512 __attribute__((noinline)) void evaluate_group_avx512(const GroupWork& w, gravity::Sums* out) {
+  namespace v = gravity::avx512;
+  for (std::uint32_t k = 0; k < w.count; ++k) {
+    const gravity::Target t = target_of(w, k);
+    gravity::Sums s;
+#define EJECTA_CALL(P)                                                             \
+  if (w.uniform) v::accumulate_softened<P, true>(*w.kernel, w.src, 0, w.src.n, t, s); \
+  else v::accumulate_softened<P, false>(*w.kernel, w.src, 0, w.src.n, t, s)
+    EJECTA_KERNEL_WIDTH_SWITCH(*w.kernel, EJECTA_CALL)
+#undef EJECTA_CALL
+    if (w.quadrupole) v::accumulate_multipoles<true>(w.nodes, t, s);
+    else v::accumulate_multipoles<false>(w.nodes, t, s);
+    out[k] = s;
+  }
+}
+#endif
+
+// Whether this build and CPU can run evaluate_group_avx512.
+bool avx512_sums() {
+#ifdef EJECTA_HAVE_AVX512_SUMS
+  return gravity::avx512::available();
+#else
+  return false;
+#endif
+}
+
+void evaluate(const GroupWork& w, bool estimate, gravity::Sums* out) {
+#ifdef EJECTA_HAVE_AVX512_SUMS
+  if (estimate) return evaluate_group_avx512(w, out);
+#endif
+  (void)estimate;
+  evaluate_group(w, out);
 }
 
 }  // namespace
@@ -84,6 +133,11 @@ const sdk::Declarations<OctreeOptions>& OctreeGravity::declarations() {
     d.boolean("quadrupole", &O::quadrupole,
               "Quadrupole moments on the nodes (false: monopoles only, ~3x the error at equal theta)");
     d.integer("group_size", &O::group_size, "Largest number of targets sharing one tree walk").min(1).max(4096);
+    d.choice("inverse_sqrt", &O::inverse_sqrt, {{"fast", InverseSqrt::fast}, {"exact", InverseSqrt::exact}},
+             "1/r in the far-field sums: fast takes the AVX-512 estimate and one Newton step on CPUs "
+             "that have AVX-512 (relative error < 6e-9 per pair, ~1e-9 rms, far below the tree's; "
+             "~15-25 % faster, docs/benchmarks.md), exact computes 1 / sqrt(r^2) (forces equal the direct "
+             "sum's to round-off where the tree opens every node)");
     d.only_with("alpha", "criterion", {"relative"});
     return d;
   }();
@@ -93,7 +147,9 @@ const sdk::Declarations<OctreeOptions>& OctreeGravity::declarations() {
 OctreeGravity::OctreeGravity(const sdk::Parameters& p) : OctreeGravity(declarations().read(p)) {}
 
 OctreeGravity::OctreeGravity(const OctreeOptions& options)
-    : options_(options), softening_(options.softening, kLabel) {}
+    : options_(options),
+      softening_(options.softening, kLabel),
+      estimate_(options.inverse_sqrt == InverseSqrt::fast && avx512_sums()) {}
 
 namespace {
 [[noreturn]] void refuse_plummer() {
@@ -131,6 +187,7 @@ std::string OctreeGravity::approximations() const {
   text += options_.quadrupole ? "quadrupole" : "monopole";
   if (options_.criterion == Criterion::geometric) text += ", theta = " + sdk::format_number(options_.theta);
   else text += ", relative criterion alpha = " + sdk::format_number(options_.alpha);
+  if (estimate_) text += ", 1/r from the AVX-512 estimate and one Newton step (relative error < 6e-9)";
   return text + "; " + softening_.describe(kernel_);
 }
 
@@ -467,8 +524,9 @@ void OctreeGravity::compute(sdk::ParticleStore& store, const sdk::StepInfo& step
     nodes.qyz = lists.qyz.data();
     nodes.n = static_cast<std::int64_t>(lists.nx.size());
     sums.resize(count);
-    evaluate_group(*kernel_, src, nodes, quadrupole, uniform, tx, ty, tz, eps_.data(), rs2_.data(), first, count,
-                   all ? nullptr : targets.data(), sums.data());
+    evaluate({&*kernel_, src, nodes, quadrupole, uniform, tx, ty, tz, eps_.data(), rs2_.data(), first, count,
+              all ? nullptr : targets.data()},
+             estimate_, sums.data());
     pp += static_cast<std::int64_t>(count) * (src.n - 1);
     pn += static_cast<std::int64_t>(count) * nodes.n;
     for (std::uint32_t k = 0; k < count; ++k)

@@ -36,6 +36,9 @@
 namespace ejecta::plugins::gravity_octree {
 
 enum class Criterion { geometric, relative };
+// 1/r in the far-field sums: fast = the AVX-512 estimate and one Newton step where the CPU has
+// AVX-512 (gravity_sums_avx512.hpp; relative error < 6e-9), exact = 1 / std::sqrt everywhere.
+enum class InverseSqrt { fast, exact };
 
 struct OctreeOptions {
   sdk::SofteningOptions softening;
@@ -44,6 +47,7 @@ struct OctreeOptions {
   double alpha = 0.005;
   bool quadrupole = true;
   int group_size = 64;
+  InverseSqrt inverse_sqrt = InverseSqrt::fast;
   // Only for a tree of its own, when the caller gives none (StepInfo::tree: a test, a
   // benchmark); in a run the core's index has run.tree_leaf_size and run.tree_rebuild_every.
   int leaf_size = 32;
@@ -96,6 +100,8 @@ class OctreeGravity final : public sdk::Gravity {
   std::string approximations() const override;
 
   const OctreeOptions& options() const { return options_; }
+  // inverse_sqrt: fast is in effect (asked for, and the CPU has AVX-512).
+  bool fast_inverse_sqrt() const { return estimate_; }
   const OctreeStats& last_stats() const { return stats_; }
   // The tree of the last compute(): the simulation's, or the solver's own.
   const sdk::Octree& tree() const { return tree_in_use_ ? *tree_in_use_ : own_tree_; }
@@ -122,6 +128,7 @@ class OctreeGravity final : public sdk::Gravity {
   std::vector<double> eps_max_, b_max_;
   std::vector<WalkNode> walk_;  // what the walk reads of each node, packed
   std::vector<std::uint8_t> active_;  // tree order: 1 for the particles StepInfo::active names
+  bool estimate_ = false;             // inverse_sqrt: fast on an AVX-512 CPU
   OctreeStats stats_;
 };
 

@@ -110,14 +110,17 @@ void BM_OctreeBuild(benchmark::State& state) {
 
 void BM_OctreeForces(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const double theta = static_cast<double>(state.range(1)) / 10.0;
+  // Tuning knobs: EJECTA_BENCH_LEAF (the index's leaf size, run.tree_leaf_size; default 32 as
+  // in a run), EJECTA_BENCH_GROUP (group_size), EJECTA_BENCH_INVERSE_SQRT (fast or exact) and
+  // EJECTA_BENCH_THETA (replaces the argument's theta, for equal-error comparisons).
+  double theta = static_cast<double>(state.range(1)) / 10.0;
+  if (const char* v = std::getenv("EJECTA_BENCH_THETA")) theta = std::atof(v);
   sdk::ParticleStore store;
   std::vector<std::pair<std::string, sdk::ParamValue>> o{{"theta", theta}};
-  // Tuning knobs: EJECTA_BENCH_LEAF (the index's leaf size, run.tree_leaf_size; default 32 as
-  // in a run) and EJECTA_BENCH_GROUP (group_size).
   int leaf = 32;
   if (const char* v = std::getenv("EJECTA_BENCH_LEAF")) leaf = std::atoi(v);
   if (const char* v = std::getenv("EJECTA_BENCH_GROUP")) o.push_back({"group_size", std::int64_t{std::atoi(v)}});
+  if (const char* v = std::getenv("EJECTA_BENCH_INVERSE_SQRT")) o.push_back({"inverse_sqrt", std::string(v)});
   auto solver = make<plugins::gravity_octree::OctreeGravity>(store, o);
   fill_sphere(store, n);
   solver->setup(store, sdk::SceneInfo{});

@@ -3,8 +3,9 @@
 # 0 < theta <= 1.5 only: l / theta is infinite at 0, and the exact sum it would stand for is
 # gravity.direct.
 # Expected: refused before anything runs (exit 2), with file, line and column of the theta key
-# and no output folder. The same scene with the smallest theta tried (1e-6: every leaf opened)
-# and with solver: direct both run, and give the same potentials at t = 0 to 1e-12
+# and no output folder. The same scene with the smallest theta tried (1e-6: every leaf opened,
+# inverse_sqrt: exact) and with solver: direct both run, and give the same potentials at t = 0
+# to 1e-12
 # (tests/integration/test_extremes.cpp, Extremes.*).
 schema_version: 1
 materials:

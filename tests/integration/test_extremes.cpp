@@ -487,7 +487,7 @@ TEST(Extremes, OctreeThetaZeroIsRefusedAtItsKey) {
 TEST(Extremes, OctreeWithTheSmallestThetaIsTheDirectSum) {
   // theta = 1e-6 opens every node: the octree's forces are the direct sum's, to round-off.
   const fs::path dir = scratch_dir();
-  const auto octree = run_extreme("octree-theta-0", {"physics.gravity.theta=1e-6", "run.max_steps=0"}, dir / "octree");
+  const auto octree = run_extreme("octree-theta-0", {"physics.gravity.theta=1e-6", "physics.gravity.inverse_sqrt=exact", "run.max_steps=0"}, dir / "octree");
   ASSERT_EQ(octree.result.exit_code, 0) << show(octree.result);
   const auto direct =
       run_extreme("octree-theta-0", {"physics.gravity={solver: direct}", "run.max_steps=0"}, dir / "direct");

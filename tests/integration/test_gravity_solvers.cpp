@@ -69,12 +69,16 @@ TEST(GravitySolvers, SetSwitchesTheSolverInTheSameScenario) {
   }
   EXPECT_LT(worst / 1.0e6, 1e-3) << "largest position difference " << worst << " m";
 
-  // The manifests say which solver ran and how it softened.
+  // The manifests say which solver ran and how it softened (the octree's line names its 1/r
+  // between the two where the CPU has AVX-512).
   for (const auto& [dir, text] : {std::pair{direct, std::string("gravity.direct: cubic-spline softening")},
-                                  std::pair{octree, std::string("gravity.octree: Barnes-Hut tree, quadrupole, theta = 0.5; cubic-spline softening")}}) {
+                                  std::pair{octree, std::string("gravity.octree: Barnes-Hut tree, quadrupole, theta = 0.5")}}) {
     const auto manifest = nlohmann::json::parse(read_text(dir / "manifest.json"));
     bool found = false;
-    for (const auto& a : manifest["approximations"]) found = found || a.get<std::string>().find(text) == 0;
+    for (const auto& a : manifest["approximations"]) {
+      const std::string line = a.get<std::string>();
+      found = found || (line.find(text) == 0 && line.find("cubic-spline softening") != std::string::npos);
+    }
     EXPECT_TRUE(found) << manifest["approximations"].dump();
   }
 }

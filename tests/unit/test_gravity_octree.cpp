@@ -234,13 +234,37 @@ TEST(OctreeGravity, ForceErrorAgainstDirectIsSmallAndFallsWithTheta) {
 
 TEST(OctreeGravity, OpeningEverythingReproducesDirectToRoundOff) {
   // At a tiny angle no node of a 500-particle sphere is accepted: the tree sums the same pairs
-  // through the same loop, only in another order.
+  // through the same loop, only in another order (with 1/r computed exactly, as the direct sum
+  // does).
   const Cloud c = uniform_sphere(500, 3);
   const Overrides soft{{"softening", 0.2}};  // many pairs inside the support: the kernel law
   const Result ref = solve<DirectGravity>(c, soft);
-  const Result tree = solve<OctreeGravity>(c, with(soft, {{"theta", 1e-3}}));
+  const Result tree = solve<OctreeGravity>(c, with(soft, {{"theta", 1e-3}, {"inverse_sqrt", std::string("exact")}}));
   EXPECT_LT(rms_relative_error(tree, ref), 1e-13);
   for (std::size_t i = 0; i < c.x.size(); ++i) EXPECT_NEAR(tree.phi[i], ref.phi[i], 1e-13 * std::abs(ref.phi[i]));
+}
+
+TEST(OctreeGravity, TheFastInverseSqrtIsWithinItsBoundOfTheExactOne) {
+  // inverse_sqrt: fast (the default) takes 1/r from the AVX-512 estimate and one Newton step:
+  // relative error < 1.5 * 2^-28 per 1/r, so < ~2e-8 on a pair force (1/r^3) and on every sum
+  // of same-signed terms (the potential). On a CPU without AVX-512 the two are the same code.
+  const Cloud c = uniform_sphere(3000, 5);
+  const Overrides o{{"softening", 0.02}, {"theta", 0.4}};
+  const Result exact = solve<OctreeGravity>(c, with(o, {{"inverse_sqrt", std::string("exact")}}));
+  const Result fast = solve<OctreeGravity>(c, o);
+  double worst_phi = 0;
+  for (std::size_t i = 0; i < c.x.size(); ++i)
+    worst_phi = std::max(worst_phi, std::abs(fast.phi[i] - exact.phi[i]) / std::abs(exact.phi[i]));
+  const double rms = rms_relative_error(fast, exact);
+  std::printf("  fast against exact 1/r: rms force %.3g, worst potential %.3g\n", rms, worst_phi);
+  EXPECT_LT(rms, 1e-8);
+  EXPECT_LT(worst_phi, 1e-8);
+  if (OctreeGravity(OctreeOptions{}).fast_inverse_sqrt()) {
+    // The estimate ran: its error (always from below, ~1e-9 of phi) is above round-off.
+    EXPECT_GT(worst_phi, 1e-12);
+  } else {
+    EXPECT_EQ(worst_phi, 0.0);
+  }
 }
 
 TEST(OctreeGravity, PotentialMatchesDirectAndTheUniformSphere) {

@@ -96,6 +96,20 @@ inline void add_softened_pair(const KernelTable& kernel, const Sources& src, std
   s.phi -= src.m[j] * p;  // p = potential / (G m) < 0
 }
 
+// The kernel law for every near pair of sources [b, e) (the pairs inside the softening range of
+// either particle; the target itself is left out): the second pass over a block that holds one.
+template <int P, bool Uniform>
+inline void add_near_pairs(const KernelTable& kernel, const Sources& src, std::int64_t b, std::int64_t e,
+                           const Target& t, Sums& s) {
+  for (std::int64_t j = b; j < e; ++j) {
+    const double dx = src.x[j] - t.x, dy = src.y[j] - t.y, dz = src.z[j] - t.z;
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    if (r2 >= (Uniform ? t.rs2 : std::max(src.rs2[j], t.rs2))) continue;
+    if ((src.ids ? std::int64_t(src.ids[j]) : j) == t.self) continue;
+    add_softened_pair<P, Uniform>(kernel, src, j, t, dx, dy, dz, r2, s);
+  }
+}
+
 // Kernel-softened sum over sources [begin, end) (P: the kernel table's width). Uniform: every
 // particle has the target's eps (a fixed softening), so src.eps and src.rs2 are not read.
 template <int P, bool Uniform = false>
@@ -114,15 +128,6 @@ inline __attribute__((always_inline)) void accumulate_softened(const KernelTable
   LaneSums acc;
   Sums near_sums;
   auto near_r2 = [&](std::int64_t j) { return Uniform ? rs2_i : std::max(rs2[j], rs2_i); };
-  auto near_pass = [&](std::int64_t b, std::int64_t be) {
-    for (std::int64_t j = b; j < be; ++j) {
-      const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 >= near_r2(j)) continue;
-      if ((src.ids ? std::int64_t(src.ids[j]) : j) == t.self) continue;
-      add_softened_pair<P, Uniform>(kernel, src, j, t, dx, dy, dz, r2, near_sums);
-    }
-  };
   // Whole chunks of `lanes` sources, in blocks; then the tail.
   const std::int64_t full = begin + (end - begin) / lanes * lanes;
   for (std::int64_t b = begin; b < full; b += block) {
@@ -156,7 +161,7 @@ inline __attribute__((always_inline)) void accumulate_softened(const KernelTable
     }
     double least = closest[0];
     for (int l = 1; l < lanes; ++l) least = std::min(least, closest[l]);
-    if (least < (Uniform ? rs2_i : 0.0)) near_pass(b, be);
+    if (least < (Uniform ? rs2_i : 0.0)) add_near_pairs<P, Uniform>(kernel, src, b, be, t, near_sums);
   }
   const std::int64_t b = full;
   // The tail (< lanes sources), scalar, into lane 0.
