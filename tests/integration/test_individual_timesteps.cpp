@@ -81,6 +81,10 @@ TEST(IndividualTimesteps, OneBinIsGlobalStepsBitForBit) {
   EXPECT_EQ(column(dir / "g" / "diagnostics.csv", "e_tot"), column(dir / "i" / "diagnostics.csv", "e_tot"));
   EXPECT_EQ(manifest(dir / "i")["timesteps"], "individual");
   EXPECT_NE(read_text(dir / "i" / "resolved.yaml").find("timesteps: individual"), std::string::npos);
+  // Every particle's own step is dt_max, the step everyone took: own steps would save nothing.
+  const auto bound = manifest(dir / "g")["own_steps_bound"];
+  EXPECT_NEAR(bound["fewer_updates"].get<double>(), 1.0, 1e-12) << bound.dump();
+  EXPECT_FALSE(manifest(dir / "i").contains("own_steps_bound")) << "a bound for global steps only";
 }
 
 TEST(IndividualTimesteps, ManyBinsComputeFewerRatesAndStayIndependentOfThreads) {
@@ -100,6 +104,12 @@ TEST(IndividualTimesteps, ManyBinsComputeFewerRatesAndStayIndependentOfThreads) 
   EXPECT_EQ(mg["timesteps"], "global");
   const std::int64_t ui = mi["particle_updates"], ug = mg["particle_updates"];
   EXPECT_LT(ui, ug / 3) << "individual steps computed " << ui << " particle updates, global " << ug;
+  // The global run's bound on what own steps could save lies below what the bins did (they
+  // round steps down to powers of two and the limiter shortens more), and far below global's.
+  const double own = mg["own_steps_bound"]["particle_updates"];
+  EXPECT_LT(own, static_cast<double>(ui)) << "bins cannot beat every particle at its own step";
+  EXPECT_GT(own, 0.05 * static_cast<double>(ui));
+  EXPECT_NEAR(mg["own_steps_bound"]["fewer_updates"].get<double>(), static_cast<double>(ug) / own, 1e-9 * ug / own);
   const auto active = column(dir / "one" / "diagnostics.csv", "active");
   const auto hi = column(dir / "one" / "diagnostics.csv", "bin_max");
   const std::int64_t n = mi["particles"];

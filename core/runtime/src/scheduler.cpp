@@ -73,6 +73,16 @@ Scheduler::Vote Scheduler::choose_dt(const sdk::StepInfo& now) const {
   return best;
 }
 
+double Scheduler::own_step_updates(const sdk::StepInfo& now, double dt) {
+  const std::size_t n = sim_.store().size();
+  own_dt_.assign(n, dt_max_);
+  const sdk::TimestepContext ctx{now, sim_.scene(), sim_.length_scale()};
+  for (const auto& c : sim_.criteria()) c.criterion->vote_each(sim_.store(), ctx, {}, own_dt_);
+  double sum = 0;  // serial: the same figure for any thread count
+  for (const double own : own_dt_) sum += dt / own;
+  return sum;
+}
+
 void Scheduler::bind_guard() {
   auto& store = sim_.store();
   GuardFields g;
@@ -435,9 +445,11 @@ RunResult Scheduler::run_steps(const std::optional<fs::path>& restart, sdk::Step
       });
     } else {
       Vote vote;
+      double own_updates = 0;
       {
         PhaseTimer timer(sim_.timings(), "timestep");
         vote = choose_dt(now);
+        own_updates = own_step_updates(now, vote.dt);
       }
       const double dt = vote.dt, half = 0.5 * dt;
       {
@@ -535,7 +547,7 @@ RunResult Scheduler::run_steps(const std::optional<fs::path>& restart, sdk::Step
       now = next;
       check_state(now);  // before the step's diagnostics, analyses, snapshot and checkpoint
       const Totals totals = sim_.totals();
-      sim_.bus().publish(StepEnded{sim_, now, vote.by, totals, wall(), static_cast<std::int64_t>(n)});
+      sim_.bus().publish(StepEnded{sim_, now, vote.by, totals, wall(), static_cast<std::int64_t>(n), 0, 0, own_updates});
     }
     // Passes due at the end run before the last snapshot is written, so it carries their
     // fields (the bound flag); a pass's steady value may end the run here.

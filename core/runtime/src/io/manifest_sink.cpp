@@ -19,7 +19,7 @@ ManifestSink::ManifestSink(core::Simulation& sim, RunContext context) : sim_(sim
   });
   sim_.bus().subscribe<core::StepEnded>([this](const core::StepEnded& e) {
     last_ = e.step;
-    if (e.step.step > 0) particle_updates_ += e.active;
+    if (e.step.step > 0) particle_updates_ += e.active, own_step_updates_ += e.own_step_updates;
   });
   sim_.bus().subscribe<core::RunEnded>([this](const core::RunEnded& e) { write(e.ok ? "finished" : "failed", &e); });
 }
@@ -77,6 +77,11 @@ void ManifestSink::write(const std::string& status, const core::RunEnded* end) c
   // Particles whose rates were computed, summed over this process's steps (a restarted run
   // counts from its restart).
   j["particle_updates"] = particle_updates_;
+  // Global steps: the updates had every particle taken its own step (no power-of-two rounding,
+  // no limiter), and how many times fewer that is: the most individual steps could buy.
+  if (sim_.scenario().run.string("timesteps") == "global" && own_step_updates_ > 0)
+    j["own_steps_bound"] = {{"particle_updates", own_step_updates_},
+                            {"fewer_updates", static_cast<double>(particle_updates_) / own_step_updates_}};
   // The one spatial index: how often it was built and refitted, how often the store was
   // re-sorted into its Morton order, and every tree this process built (the index's builds
   // and any a component made of its own, which should be none).

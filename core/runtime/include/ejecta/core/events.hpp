@@ -34,6 +34,10 @@ struct StepEnded {
   // range of time bins in use after it (individual steps; 0 and 0 with global steps).
   std::int64_t active = 0;
   int bin_min = 0, bin_max = 0;
+  // Global steps: the updates the step would have cost had every particle taken its own step
+  // (sum over particles of dt / own dt): what individual steps could at best make of it, with no
+  // power-of-two rounding and no limiter. 0 with individual steps.
+  double own_step_updates = 0;
 };
 struct SnapshotDue {
   const Simulation& sim;

@@ -50,6 +50,10 @@ class Scheduler {
   // The time loop; `now` follows the state, so that run() can tell the sinks where it failed.
   RunResult run_steps(const std::optional<std::filesystem::path>& restart, sdk::StepInfo& now);
   Vote choose_dt(const sdk::StepInfo& now) const;
+  // Global steps: sum over particles of dt / (the particle's own step, from every criterion's
+  // vote_each and dt_max), the updates a step of dt would have cost had each particle taken its
+  // own step (events.hpp, StepEnded::own_step_updates).
+  double own_step_updates(const sdk::StepInfo& now, double dt);
   void write_snapshot(const sdk::StepInfo& now);
   void write_checkpoint(const sdk::StepInfo& now);
   // Runs the passes due now: those of `at` start or end as flagged, and with `cadence` those
@@ -83,6 +87,7 @@ class Scheduler {
   bool individual_ = false;          // run.timesteps: individual
   int bin_limit_ = 2;                // timestep.bin_limit
   std::unique_ptr<TimeBins> bins_;   // its integrator (time_bins.hpp)
+  std::vector<double> own_dt_;       // global steps: each particle's own step (own_step_updates)
   double end_time_ = 0, snapshot_every_ = 0, dt_max_ = 0, dt_min_ = 0, damping_time_ = 0;
   std::int64_t max_steps_ = 0, checkpoint_every_ = 0;
   std::int64_t snapshot_index_ = 0;     // next snapshot file number

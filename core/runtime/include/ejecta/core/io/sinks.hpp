@@ -94,6 +94,7 @@ class ManifestSink {
   sdk::StepInfo last_;          // the last completed step (its number is the manifest's "steps")
   mutable bool ended_ = false;  // an end (finished or failed) is in manifest.json
   std::int64_t particle_updates_ = 0;
+  double own_step_updates_ = 0;  // StepEnded::own_step_updates, summed
 };
 
 struct Sinks {
