@@ -11,6 +11,7 @@
 #include <omp.h>
 
 #include "ejecta/sdk/error.hpp"
+#include "ejecta/sdk/simd_clones.hpp"
 
 namespace ejecta::sdk {
 
@@ -34,6 +35,72 @@ inline double gap(double a0, double a1, double b0, double b1, bool periodic, dou
     }
   }
   return g;
+}
+
+// What one target's scan of its group's candidate leaves reads.
+struct Scan {
+  const Octree* tree;
+  const double *tx, *ty, *tz, *rt, *reach;  // tree order; reach: per node (symmetric only)
+  const Domain* domain;
+  double L[3];
+  bool per[3];
+};
+
+// The neighbours of the target at tree place p among the candidate leaves, written to `to` as
+// tree places; returns how many. A leaf is skipped when its box lies beyond the radius from p.
+template <bool Symmetric, bool Periodic>
+inline __attribute__((always_inline)) std::size_t scan(const Scan& s, const std::uint32_t* cand, std::size_t ncand,
+                                                       std::uint32_t p, std::uint32_t* to) {
+  const Octree& tree = *s.tree;
+  const double* __restrict tx = s.tx;
+  const double* __restrict ty = s.ty;
+  const double* __restrict tz = s.tz;
+  const double* __restrict rt = s.rt;
+  const double xp = tx[p], yp = ty[p], zp = tz[p], rp = rt[p];
+  std::size_t found = 0;
+  for (std::size_t a = 0; a < ncand; ++a) {
+    const std::uint32_t c = cand[a];
+    const double* blo = tree.box_lo(c);
+    const double* bhi = tree.box_hi(c);
+    const double gx = gap<Periodic>(blo[0], bhi[0], xp, xp, s.per[0], s.L[0]);
+    const double gy = gap<Periodic>(blo[1], bhi[1], yp, yp, s.per[1], s.L[1]);
+    const double gz = gap<Periodic>(blo[2], bhi[2], zp, zp, s.per[2], s.L[2]);
+    double rc = rp;
+    if constexpr (Symmetric) rc = std::max(rc, s.reach[c]);
+    if (gx * gx + gy * gy + gz * gz >= rc * rc) continue;
+    // In chunks: the separations and tests first, in a loop the compiler vectorises, then the
+    // entries kept written out branch-free (the write always happens, the count advances only
+    // for a neighbour).
+    const std::uint32_t k1 = tree.first(c) + tree.count(c);
+    for (std::uint32_t k0 = tree.first(c); k0 < k1; k0 += kChunk) {
+      const std::uint32_t m = std::min<std::uint32_t>(kChunk, k1 - k0);
+      std::int64_t keep[kChunk];
+      for (std::uint32_t j = 0; j < m; ++j) {
+        double dx = tx[k0 + j] - xp, dy = ty[k0 + j] - yp, dz = tz[k0 + j] - zp;
+        if constexpr (Periodic) s.domain->nearest_image(dx, dy, dz);
+        const double d2 = dx * dx + dy * dy + dz * dz;
+        double r = rp;
+        if constexpr (Symmetric) r = std::max(r, rt[k0 + j]);
+        keep[j] = d2 < r * r;
+      }
+      if (p >= k0 && p < k0 + m) keep[p - k0] = 0;  // not itself
+      for (std::uint32_t j = 0; j < m; ++j) {
+        to[found] = k0 + j;
+        found += static_cast<std::size_t>(keep[j]);
+      }
+    }
+  }
+  return found;
+}
+
+// scan() for the search's flavour, compiled for three x86-64 levels (EJECTA_SIMD_CLONES): the
+// library is built for the baseline, where the distance tests run two at a time; the AVX-512
+// clone tests eight. One indirect call per target.
+EJECTA_SIMD_CLONES __attribute__((noinline)) std::size_t scan_target(bool symmetric, bool periodic, const Scan& s,
+                                                                     const std::uint32_t* cand, std::size_t ncand,
+                                                                     std::uint32_t p, std::uint32_t* to) {
+  if (symmetric) return periodic ? scan<true, true>(s, cand, ncand, p, to) : scan<true, false>(s, cand, ncand, p, to);
+  return periodic ? scan<false, true>(s, cand, ncand, p, to) : scan<false, false>(s, cand, ncand, p, to);
 }
 
 }  // namespace
@@ -157,6 +224,7 @@ void TreeNeighbours::search(const Octree& tree, std::span<const double> radius, 
   const double* reach = Symmetric ? reach_.data() : nullptr;
   const double L[3] = {domain.length(0), domain.length(1), domain.length(2)};
   const bool per[3] = {domain.periodic[0], domain.periodic[1], domain.periodic[2]};
+  const Scan scan_of{&tree, tx, ty, tz, rt, reach, &domain, {L[0], L[1], L[2]}, {per[0], per[1], per[2]}};
 
 #pragma omp parallel if (threaded)
   {
@@ -209,44 +277,13 @@ void TreeNeighbours::search(const Octree& tree, std::span<const double> radius, 
         const std::size_t begin = buf.size;
         row_thread_[row] = static_cast<std::uint32_t>(thread);
         row_begin_[row] = static_cast<std::int64_t>(begin);
-        const double xp = tx[p], yp = ty[p], zp = tz[p], rp = rt[p];
-        if (!Symmetric && !(rp > 0)) {
+        if (!Symmetric && !(rt[p] > 0)) {
           out.offset[row + 1] = 0;
           continue;
         }
         buf.reserve_more(most);
-        std::uint32_t* to = buf.data.get() + begin;
-        std::size_t found = 0;
-        for (const std::uint32_t c : cand) {
-          const double* blo = tree.box_lo(c);
-          const double* bhi = tree.box_hi(c);
-          const double gx = gap<Periodic>(blo[0], bhi[0], xp, xp, per[0], L[0]);
-          const double gy = gap<Periodic>(blo[1], bhi[1], yp, yp, per[1], L[1]);
-          const double gz = gap<Periodic>(blo[2], bhi[2], zp, zp, per[2], L[2]);
-          double rc = rp;
-          if constexpr (Symmetric) rc = std::max(rc, reach[c]);
-          if (gx * gx + gy * gy + gz * gz >= rc * rc) continue;
-          // In chunks: the separations and tests first, in a loop the compiler vectorises,
-          // then the entries kept written out.
-          const std::uint32_t k1 = tree.first(c) + tree.count(c);
-          for (std::uint32_t k0 = tree.first(c); k0 < k1; k0 += kChunk) {
-            const std::uint32_t m = std::min<std::uint32_t>(kChunk, k1 - k0);
-            std::int64_t keep[kChunk];
-            for (std::uint32_t j = 0; j < m; ++j) {
-              double dx = tx[k0 + j] - xp, dy = ty[k0 + j] - yp, dz = tz[k0 + j] - zp;
-              if constexpr (Periodic) domain.nearest_image(dx, dy, dz);
-              const double d2 = dx * dx + dy * dy + dz * dz;
-              double r = rp;
-              if constexpr (Symmetric) r = std::max(r, rt[k0 + j]);
-              keep[j] = d2 < r * r;
-            }
-            if (p >= k0 && p < k0 + m) keep[p - k0] = 0;  // not itself
-            for (std::uint32_t j = 0; j < m; ++j) {
-              to[found] = k0 + j;
-              found += static_cast<std::size_t>(keep[j]);
-            }
-          }
-        }
+        const std::size_t found =
+            scan_target(Symmetric, Periodic, scan_of, cand.data(), cand.size(), p, buf.data.get() + begin);
         buf.size = begin + found;
         out.offset[row + 1] = static_cast<std::int64_t>(found);
       }

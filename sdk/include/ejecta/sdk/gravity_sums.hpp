@@ -23,6 +23,7 @@
 
 #include "ejecta/sdk/kernel.hpp"
 #include "ejecta/sdk/particles.hpp"
+#include "ejecta/sdk/simd_clones.hpp"
 
 namespace ejecta::sdk::gravity {
 
@@ -52,16 +53,7 @@ struct Target {
 };
 
 // The vector width sets the speed of these loops (sqrt and division throughput): solvers compile
-// the function that calls them for several x86-64 levels and the loader picks one per CPU (an
-// ifunc), so the baseline build runs the AVX-512 path where the CPU has it. A machine always
-// takes the same path, so results are bitwise reproducible there. Off under sanitizers.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
-    !defined(__SANITIZE_ADDRESS__) && !defined(EJECTA_NO_TARGET_CLONES)
-#define EJECTA_SIMD_CLONES \
-  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#else
-#define EJECTA_SIMD_CLONES
-#endif
+// the function that calls them for several x86-64 levels (EJECTA_SIMD_CLONES, simd_clones.hpp).
 
 // Lane-parallel accumulation: each of `lanes` partial sums takes every lanes-th source, in a
 // fixed order, and the lanes are added up at the end. Written as plain arrays (not an `omp simd
