@@ -11,7 +11,6 @@
 #include <nlohmann/json.hpp>
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -26,8 +25,6 @@
 #include "ejecta/sdk/particles.hpp"
 #include "test_support.hpp"
 
-extern char** environ;
-
 namespace fs = std::filesystem;
 using namespace ejecta::test;
 
@@ -37,23 +34,6 @@ std::vector<std::string> run_args(const fs::path& out) {
   return {"run", source_path("scenarios/verification/cold_collapse.yaml").string(), "--quiet", "--threads", "1",
           "--out", out.string(), "--set", "bodies.sphere.nodes_across=8", "--set",
           "output.snapshot_every=0.02 t_ff", "--set", "run.checkpoint_every=5", "--set", "run.checkpoint_keep=2"};
-}
-
-pid_t spawn_cli(const std::vector<std::string>& args) {
-  std::vector<std::string> argv_s{EJECTA_CLI};
-  argv_s.insert(argv_s.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, EJECTA_CLI, &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  EXPECT_EQ(rc, 0);
-  return pid;
 }
 
 std::vector<fs::path> files_like(const fs::path& dir, const std::string& prefix, const std::string& ext) {

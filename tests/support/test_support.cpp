@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
+#include <spawn.h>
 #include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -16,6 +17,8 @@
 
 #include "ejecta/core/scenario.hpp"
 #include "ejecta/sdk/error.hpp"
+
+extern char** environ;
 
 namespace ejecta::test {
 
@@ -62,6 +65,23 @@ CommandResult run_command(const std::string& command_line) {
   fs::remove(out);
   fs::remove(err);
   return r;
+}
+
+int spawn_cli(const std::vector<std::string>& args) {
+  std::vector<std::string> argv_s{EJECTA_CLI};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, EJECTA_CLI, &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  EXPECT_EQ(rc, 0) << "posix_spawn " << EJECTA_CLI;
+  return rc == 0 ? pid : -1;
 }
 
 CommandResult run_cli(const std::vector<std::string>& args) {

@@ -23,6 +23,9 @@ CommandResult run_cli(const std::vector<std::string>& args);
 CommandResult run_cli_in_source(const std::vector<std::string>& args, const std::string& env = "");
 // Exit code, stdout and stderr, for a failure message.
 std::string show(const CommandResult& r);
+// Starts the CLI with `args` in the background (stdout and stderr to /dev/null) and returns its
+// process id, for tests that signal or kill a run; the caller waits for it (waitpid).
+int spawn_cli(const std::vector<std::string>& args);
 
 // A CLI run shared by the tests that need the same one (ctest runs each test in a process of its
 // own, and a whole scenario under ASan takes minutes). `args` run once into

@@ -12,7 +12,9 @@
 
 #include "commands.hpp"
 #include "ejecta/tools/bombardment.hpp"
+#include "ejecta/core/interrupt.hpp"
 #include "ejecta/core/io/atomic_file.hpp"
+#include "ejecta/core/io/output_folder.hpp"
 #include "ejecta/core/io/sinks.hpp"
 #include "ejecta/core/logging.hpp"
 #include "ejecta/core/plugin_loader.hpp"
@@ -23,6 +25,7 @@
 #include "ejecta/core/suggest.hpp"
 #include "ejecta/core/simulation.hpp"
 #include "ejecta/sdk/error.hpp"
+#include "ejecta/sdk/format.hpp"
 #include "ejecta/sdk/log.hpp"
 #include "ejecta/sdk/sdk_build.hpp"
 
@@ -40,6 +43,7 @@ struct ScenarioArgs {
   std::string out, restart;
   int threads = -1;
   bool json = false;
+  bool overwrite = false;  // run: replace an earlier run's results in the output folder
 
   core::ScenarioOptions options() const {
     core::ScenarioOptions o;
@@ -76,7 +80,10 @@ int run_command(const ScenarioArgs& a, bool quiet, const std::string& command_li
   // Simulation resolves the bodies (initial_conditions.hpp), so resolved.yaml comes from it.
   core::Simulation sim(std::move(scenario), loader);
   const std::string resolved = sim.scenario().resolved_yaml;
-  fs::create_directories(out);
+  // One run per folder, and never over another run's results unless told (output_folder.hpp).
+  const io::OutputFolder folder(out, restart ? io::OutputFolder::Earlier::continue_run
+                                     : a.overwrite ? io::OutputFolder::Earlier::overwrite
+                                                   : io::OutputFolder::Earlier::refuse);
   // A killed earlier run's half-written files, in the folder and its analysis/ (analysis_sink.cpp).
   auto stale = io::remove_stale_temporaries(out);
   for (auto& f : io::remove_stale_temporaries(out / "analysis")) stale.push_back(std::move(f));
@@ -84,16 +91,26 @@ int run_command(const ScenarioArgs& a, bool quiet, const std::string& command_li
   core::log_to_file(out / "run.log");
   for (const auto& f : stale)
     sdk::log::info("removed " + f.filename().string() + ", a half-written file of a run that was killed");
+  if (!folder.removed().empty())
+    sdk::log::info("--overwrite: removed " + std::to_string(folder.removed().size()) + " files and folders of the earlier run in " +
+                   out.string());
   const int used_threads = threads > 0 ? threads : omp_get_max_threads();
   sdk::log::info("ejecta " EJECTA_VERSION_STRING ": " + a.scenario + " -> " + out.string() + " (" +
                  std::to_string(used_threads) + (used_threads == 1 ? " thread)" : " threads)"));
 
   io::RunContext ctx{command_line, a.scenario, used_threads, !quiet && !a.json};
+  // SIGINT, SIGTERM, SIGHUP: stop at the end of the step with a checkpoint (interrupt.hpp).
+  core::install_stop_handlers();
   io::Sinks sinks = io::attach_sinks(sim, ctx);
   core::Scheduler scheduler(sim);
   scheduler.set_run_context(ctx);  // settling runs (bodies.NAME.relax) write their output alike
   try {
     const core::RunResult r = scheduler.run(restart);
+    if (r.signal != 0) {
+      sdk::log::warn(r.reason + " at step " + std::to_string(r.last.step) + ", t = " + sdk::format_number(r.last.time) +
+                     " s; the checkpoint of that step continues the run (--restart)");
+      return 128 + r.signal;
+    }
     char line[160];
     std::snprintf(line, sizeof line, "finished at step %lld, t = %.6g s (%s)", static_cast<long long>(r.last.step),
                   r.last.time, r.reason.c_str());
@@ -102,6 +119,9 @@ int run_command(const ScenarioArgs& a, bool quiet, const std::string& command_li
       std::cout << json{{"status", "finished"}, {"steps", r.last.step}, {"time", r.last.time}, {"reason", r.reason},
                         {"output", out.string()}}.dump(2)
                 << "\n";
+  } catch (const core::RunInterrupted& e) {
+    sdk::log::warn(e.what());
+    return 128 + e.signal();
   } catch (const sdk::RuntimeError& e) {
     // Logged once (stderr and run.log); the manifest records the failure too.
     sdk::log::error(std::string("run failed: ") + e.what());
@@ -256,6 +276,9 @@ int main(int argc, char** argv) {
   add_scenario_options(run, run_args);
   run->add_flag("--json", run_args.json, "Print a JSON summary at the end");
   run->add_flag("--quiet", quiet, "No progress lines");
+  run->add_flag("--overwrite", run_args.overwrite,
+                "Replace the results of an earlier run in the output folder (removes its snapshots, checkpoints, "
+                "diagnostics, analysis/ and logs first; other files stay)");
 
   auto* check = app.add_subcommand("check", "Validate a scenario and print it with every default explicit");
   add_scenario_options(check, check_args);

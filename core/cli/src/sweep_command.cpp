@@ -356,7 +356,7 @@ std::string run_name(std::size_t k, std::size_t count) {
   return "run_" + std::string(width > digits.size() ? width - digits.size() : 0, '0') + digits;
 }
 
-// `ejecta run SCENARIO --out DIR --set ... --threads T --quiet`, argv[0] the binary.
+// `ejecta run SCENARIO --out DIR --set ... --threads T --quiet --overwrite`, argv[0] the binary.
 std::vector<std::string> run_argv(const Args& a, const std::vector<std::string>& overrides, const fs::path& dir,
                                   int threads) {
   std::vector<std::string> argv{self_exe().string(), "run", a.scenario, "--out", dir.string()};
@@ -364,7 +364,8 @@ std::vector<std::string> run_argv(const Args& a, const std::vector<std::string>&
     argv.push_back("--set");
     argv.push_back(o);
   }
-  argv.insert(argv.end(), {"--threads", std::to_string(threads), "--quiet"});
+  // The sweep owns DIR/run_NN: a run again replaces what an earlier sweep left there.
+  argv.insert(argv.end(), {"--threads", std::to_string(threads), "--quiet", "--overwrite"});
   return argv;
 }
 

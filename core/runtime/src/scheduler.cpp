@@ -7,6 +7,7 @@
 
 #include "ejecta/core/io/checkpoint.hpp"
 #include "ejecta/core/io/snapshot.hpp"
+#include "ejecta/core/interrupt.hpp"
 #include "ejecta/core/settling.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/format.hpp"
@@ -301,6 +302,12 @@ RunResult Scheduler::run(const std::optional<fs::path>& restart) {
   sdk::StepInfo now;
   try {
     return run_steps(restart, now);
+  } catch (const RunInterrupted& e) {
+    try {
+      sim_.bus().publish(RunEnded{sim_, now, e.what(), false, true});
+    } catch (...) {
+    }
+    throw;
   } catch (const sdk::RuntimeError& e) {
     // The sinks hear how the run ended before the error goes on up: diagnostics.csv is flushed
     // with every good step, the manifest says "failed" and why, the progress line ends. The
@@ -563,7 +570,19 @@ RunResult Scheduler::run_steps(const std::optional<fs::path>& restart, sdk::Step
       write_snapshot(now);
     }
     // Due when a multiple of checkpoint_every was reached (individual steps: at the block's end).
-    if (checkpoint_every_ > 0 && now.step / checkpoint_every_ > previous_step / checkpoint_every_) write_checkpoint(now);
+    bool checkpointed = false;
+    if (checkpoint_every_ > 0 && now.step / checkpoint_every_ > previous_step / checkpoint_every_) {
+      write_checkpoint(now);
+      checkpointed = true;
+    }
+    // A stop signal (interrupt.hpp): end here, at a step (block) boundary, with a checkpoint to
+    // continue from. A run that has just reached its end finishes instead.
+    if (const int sig = stop_signal(); sig != 0 && reason.empty()) {
+      if (!checkpointed && damping_time_ == 0) write_checkpoint(now);  // a settling run is not continued
+      reason = "interrupted by " + signal_name(sig);
+      sim_.bus().publish(RunEnded{sim_, now, reason, false, true});
+      return {now, reason, sig};
+    }
   }
   if (!ended) run_analyses(now, false, true, false);  // a continued run that had nothing left to do
   write_snapshot(now);

@@ -1,6 +1,8 @@
 // Settling runs (settling.hpp).
 #include "ejecta/core/settling.hpp"
 
+#include "ejecta/core/interrupt.hpp"
+
 #include <cmath>
 #include <filesystem>
 
@@ -65,6 +67,10 @@ SettledBody settle_body(Simulation& main, std::size_t b, const io::RunContext& c
   Scheduler scheduler(sim);
   scheduler.set_damping(tau);
   const RunResult r = scheduler.run();
+  if (r.signal != 0)
+    throw RunInterrupted(r.signal, "interrupted by " + signal_name(r.signal) + " while bodies." + body.name +
+                                       " was settling (relax): a settling run is not continued from a checkpoint; "
+                                       "run the scenario again");
 
   const auto& st = sim.store();
   const auto x = st.vec3(field::position.name);

@@ -21,7 +21,9 @@ ManifestSink::ManifestSink(core::Simulation& sim, RunContext context) : sim_(sim
     last_ = e.step;
     if (e.step.step > 0) particle_updates_ += e.active, own_step_updates_ += e.own_step_updates;
   });
-  sim_.bus().subscribe<core::RunEnded>([this](const core::RunEnded& e) { write(e.ok ? "finished" : "failed", &e); });
+  sim_.bus().subscribe<core::RunEnded>([this](const core::RunEnded& e) {
+    write(e.interrupted ? "interrupted" : e.ok ? "finished" : "failed", &e);
+  });
 }
 
 void ManifestSink::write(const std::string& status, const core::RunEnded* end) const {

@@ -62,8 +62,9 @@ struct AnalysisDone {
 struct RunEnded {
   const Simulation& sim;
   sdk::StepInfo step;
-  std::string reason;  // "end_time", "max_steps", "steady: ...", or the error
+  std::string reason;  // "end_time", "max_steps", "steady: ...", "interrupted by SIGTERM", or the error
   bool ok = true;
+  bool interrupted = false;  // stopped by a signal (interrupt.hpp); ok is then false
 };
 
 }  // namespace ejecta::core

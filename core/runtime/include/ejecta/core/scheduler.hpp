@@ -25,7 +25,8 @@ class TimeBins;
 
 struct RunResult {
   sdk::StepInfo last;
-  std::string reason;  // "end_time", "max_steps" or "steady: <pass>.<value> ..."
+  std::string reason;  // "end_time", "max_steps", "steady: <pass>.<value> ..." or "interrupted by SIGTERM"
+  int signal = 0;      // the signal that interrupted the run (interrupt.hpp), or 0
 };
 
 class Scheduler {
