@@ -185,3 +185,22 @@ TEST(RunFolder, ASecondSignalEndsTheRunAtOnce) {
   ASSERT_TRUE(WIFSIGNALED(status)) << "exit code " << (WIFEXITED(status) ? WEXITSTATUS(status) : -1);
   EXPECT_TRUE(WTERMSIG(status) == SIGTERM || WTERMSIG(status) == SIGINT) << WTERMSIG(status);
 }
+
+TEST(RunFolder, ASweepPassesASignalOnToItsRunsAndTabulatesWhatFinished) {
+  const fs::path out = scratch_dir() / "sweep";
+  const pid_t pid = spawn_cli({"sweep", source_path("scenarios/quickstart.yaml").string(), "--vary",
+                               "impact.speed=3km/s,4km/s,5km/s", "--jobs", "1", "--threads", "1", "--no-plot",
+                               "--quiet", "--out", out.string(), "--set", "run.end_time=50 t_grav"});
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(wait_for(pid, [&] { return running(out / "run_00"); })) << "the first run did not get going";
+  ::kill(pid, SIGTERM);  // to the sweep alone: it passes it on
+  const int status = wait_exit(pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  EXPECT_EQ(manifest(out / "run_00")["status"], "interrupted") << "the running run ended at a step";
+  EXPECT_EQ(checkpoints(out / "run_00").size(), 1u);
+  EXPECT_FALSE(fs::exists(out / "run_01" / "manifest.json")) << "no run starts after the signal";
+  const std::string table = read_text(out / "sweep.md");
+  EXPECT_NE(table.find("interrupted: interrupted by SIGTERM"), std::string::npos) << table;
+  EXPECT_NE(table.find("not run: the sweep was interrupted by SIGTERM"), std::string::npos) << table;
+}

@@ -99,6 +99,7 @@
 #include "sweep_output.hpp"
 #include "sweep_pareto.hpp"
 #include "sweep_runs.hpp"
+#include "ejecta/core/interrupt.hpp"
 
 namespace ejecta::cli {
 
@@ -563,6 +564,9 @@ int run_sweep(const Args& a) {
   if (!v.from_verify()) stale.push_back(fs::path("analysis") / (v.pass + ".json"));
   ProgressBar bar(!a.quiet, s.runs.size());
   bool any_failed = false;
+  // SIGINT, SIGTERM, SIGHUP: passed on to the running runs, which end at a step with a
+  // checkpoint; no new run starts, and the tables below say what finished (interrupt.hpp).
+  core::install_stop_handlers();
   run_all(s.runs, order, a.jobs, stale, bar, [&](Run& r, std::size_t finished) {
     if (r.exit_code >= 0) read_outcome(r, outcome);
     any_failed = any_failed || !r.ok;
@@ -654,6 +658,10 @@ int run_sweep(const Args& a) {
     const auto failed = std::count_if(s.runs.begin(), s.runs.end(), [](const Run& r) { return !r.ok; });
     if (failed)
       std::cout << failed << " of " << s.runs.size() << " runs failed: see sweep.md and the runs' logs\n";
+  }
+  if (const int sig = core::stop_signal(); sig != 0) {
+    sdk::log::warn("sweep interrupted by " + core::signal_name(sig) + ": the tables hold the runs that finished");
+    return 128 + sig;
   }
   return any_failed ? kRuntimeFailure : kOk;
 }

@@ -2,6 +2,7 @@
 // progress bar (sweep_runs.hpp).
 #include "sweep_runs.hpp"
 
+#include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -17,6 +18,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "ejecta/core/interrupt.hpp"
 #include "ejecta/tools/process.hpp"
 #include "ejecta/core/suggest.hpp"
 #include "ejecta/tools/verification/checks.hpp"
@@ -39,7 +41,7 @@ std::string trim_line(const std::string& s) {
 // Starts `argv` (argv[0] is the program) with stdin from /dev/null and stdout and stderr into
 // `log`. Throws sdk::RuntimeError when the process cannot be started.
 pid_t spawn_run(const fs::path& exe, const std::vector<std::string>& argv, const fs::path& log) {
-  const pid_t pid = core::spawn_logged(exe, argv, log);
+  const pid_t pid = core::spawn_logged(exe, argv, log, nullptr, false, /*own_group=*/true);
   if (pid < 0)
     throw sdk::RuntimeError("cannot start " + exe.string() + " (log " + log.string() + "): " + std::strerror(-pid));
   return pid;
@@ -177,6 +179,14 @@ void read_outcome(Run& r, const OutcomeOptions& o) {
     if (m->contains("timings_s")) r.timings = (*m)["timings_s"];
   }
   if (r.exit_code != 0) {
+    if (const auto m = read_json(r.dir / "manifest.json");
+        m && m->is_object() && m->value("status", std::string()) == "interrupted") {
+      // Ended cleanly on a signal (interrupt.hpp): its last checkpoint continues it.
+      const std::string why = m->contains("end") ? (*m)["end"].value("reason", std::string()) : std::string();
+      r.status = "interrupted" + (why.empty() ? std::string() : ": " + why) + " (its checkpoint in " + r.dir.string() +
+                 " continues it with --restart)";
+      return;
+    }
     const std::string why = failure_reason(r.log);
     r.status = (r.exit_code > 128 ? "failed: killed by signal " + std::to_string(r.exit_code - 128)
                                   : "failed: exit " + std::to_string(r.exit_code)) +
@@ -281,7 +291,19 @@ void run_all(std::vector<Run>& runs, const std::vector<std::size_t>& order, int 
   };
   std::vector<Running> running;
   std::size_t next = 0, done = 0;
+  int passed_on = 0;  // the stop signal handed to the running runs (interrupt.hpp), once
   while (next < order.size() || !running.empty()) {
+    // A stop signal: each running run gets it once (it ends at a step with a checkpoint), no
+    // new run starts, and the sweep waits for the running ones, then writes what finished.
+    if (const int sig = core::stop_signal(); sig != 0 && passed_on == 0) {
+      passed_on = sig;
+      for (const Running& c : running) ::kill(c.pid, sig);
+      for (; next < order.size(); ++next) {
+        Run& r = runs[order[next]];
+        r.status = "not run: the sweep was interrupted by " + core::signal_name(sig);
+        finished(r, ++done);
+      }
+    }
     while (static_cast<int>(running.size()) < jobs && next < order.size()) {
       Run& r = runs[order[next]];
       clear_earlier_results(r.dir, stale);
@@ -296,11 +318,11 @@ void run_all(std::vector<Run>& runs, const std::vector<std::size_t>& order, int 
     if (running.empty()) continue;
     int status = 0;
     struct rusage usage {};
-    // Any child: the runs are this process's only children while the sweep waits. On a terminal
-    // the bar ticks: poll every 50 ms instead of blocking.
-    const pid_t pid = ::wait4(-1, &status, bar.ticking() ? WNOHANG : 0, &usage);
+    // Any child: the runs are this process's only children while the sweep waits. Polled every
+    // 50 ms (the bar ticks on a terminal, and a stop signal is seen while runs go on).
+    const pid_t pid = ::wait4(-1, &status, WNOHANG, &usage);
     if (pid == 0) {
-      bar.draw(done, running.size());
+      if (bar.ticking()) bar.draw(done, running.size());
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
       continue;
     }
