@@ -462,3 +462,17 @@ TEST(CliFieldChecks, CourantWithoutHydroIsRefusedBeforeAnyOutput) {
   EXPECT_NE(run.err.find(expected), std::string::npos) << run.err;
   EXPECT_FALSE(fs::exists(dir / "out")) << "a refused scene must leave no output folder";
 }
+
+TEST(CliThreads, ACountPastTheLimitIsRefusedByEveryCommandThatTakesOne) {
+  // OpenMP's runtime crashes on counts like these; they are bad input (exit 2), named.
+  const std::string quickstart = source_path("scenarios/quickstart.yaml").string();
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"run", quickstart, "--threads", "100000"},
+        std::vector<std::string>{"mc", source_path("scenarios/lhb-saturn.yaml").string(), "--threads", "100000"},
+        std::vector<std::string>{"sweep", quickstart, "--vary", "impact.speed=3km/s,4km/s", "--threads", "100000"},
+        std::vector<std::string>{"compare-placers", quickstart, "--threads", "100000"}}) {
+    const CommandResult r = ejecta::test::run_cli(args);
+    EXPECT_EQ(r.exit_code, 2) << args.front() << ": " << show(r);
+    EXPECT_NE(r.err.find("--threads: Value 100000 not in range 0 to 1024"), std::string::npos) << args.front() << ": " << r.err;
+  }
+}

@@ -61,15 +61,18 @@ TEST(ParamSpec, TypeText) {
 TEST(ParamSpec, RangeText) {
   ParameterSchema s;
   EXPECT_EQ(s.real("theta", dim::none, "").range(0.0, 1.5).range_text(), "0 <= theta <= 1.5");
-  EXPECT_EQ(s.real("softening", dim::length, "").positive().range_text(), "softening > 0");
-  EXPECT_EQ(s.real("free", dim::none, "").range_text(), "");
-  EXPECT_EQ(s.real("a", dim::none, "").min(2.5).range_text(), "a >= 2.5");
-  EXPECT_EQ(s.real("b", dim::none, "").max(1e30).range_text(), "b <= 1e+30");
-  EXPECT_EQ(s.real("c", dim::none, "").max(1.0, true).range_text(), "c < 1");
+  // A real is finite unless declared otherwise: an open side says so.
+  EXPECT_EQ(s.real("softening", dim::length, "").positive().range_text(), "softening > 0, finite");
+  EXPECT_EQ(s.real("free", dim::none, "").range_text(), "finite");
+  EXPECT_EQ(s.real("unbounded", dim::none, "").infinite_allowed().range_text(), "");
+  EXPECT_EQ(s.real("cap", dim::time, "").positive().infinite_allowed().range_text(), "cap > 0");
+  EXPECT_EQ(s.real("a", dim::none, "").min(2.5).range_text(), "a >= 2.5, finite");
+  EXPECT_EQ(s.real("b", dim::none, "").max(1e30).range_text(), "b <= 1e+30, finite");
+  EXPECT_EQ(s.real("c", dim::none, "").max(1.0, true).range_text(), "c < 1, finite");
   EXPECT_EQ(s.real("d", dim::none, "").min(0.0, true).max(1.0).range_text(), "0 < d <= 1");
   EXPECT_EQ(s.real("e", dim::none, "").min(-1.0).max(0.25, true).range_text(), "-1 <= e < 0.25");
   EXPECT_EQ(s.integer("n", "").min(1).max(100).range_text(), "1 <= n <= 100");
-  EXPECT_EQ(s.real("f", dim::none, "").min(0.1).range_text(), "f >= 0.1");
+  EXPECT_EQ(s.real("f", dim::none, "").min(0.1).range_text(), "f >= 0.1, finite");
 }
 
 // --- ParameterSchema ----------------------------------------------------------------------------

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "ejecta/core/limits.hpp"
 #include "ejecta/core/io/analysis_output.hpp"
 #include "ejecta/core/io/snapshot.hpp"
 #include "ejecta/core/plugin_loader.hpp"
@@ -227,7 +228,7 @@ Subcommand add_analyze_command(CLI::App& app) {
   cmd->add_option("--set", args->sets, "A pass parameter: --set bound-mass.method=iterated (repeatable)");
   cmd->add_option("--out", args->out, "Also write <pass>.json, .csv and tables to this folder");
   cmd->add_flag("--json", args->json, "Print the results as JSON");
-  cmd->add_option("--threads", args->threads, "OpenMP threads; 0 or unset: all cores")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", args->threads, "OpenMP threads; 0 or unset: all cores")->check(CLI::Range(0, core::kMaxThreads));
   return {cmd, [args] { return run(*args); }};
 }
 

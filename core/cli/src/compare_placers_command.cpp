@@ -51,6 +51,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "ejecta/core/limits.hpp"
 #include "table_text.hpp"
 #include "ejecta/core/io/atomic_file.hpp"
 #include "ejecta/core/io/sinks.hpp"
@@ -430,7 +431,7 @@ Subcommand add_compare_placers_command(CLI::App& app) {
   cmd->add_option("--gravity-times", args->gravity_times,
                   "Run each placement for T t_grav = (G rho)^-1/2 of the body; 0: initial metrics only (default 2)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--threads", args->threads, "OpenMP threads (run.threads); 0: all cores")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", args->threads, "OpenMP threads (run.threads); 0: all cores")->check(CLI::Range(0, core::kMaxThreads));
   cmd->add_option("--set", args->sets, "Override a scenario key: --set bodies.target.nodes_across=60 (repeatable)")
       ->allow_extra_args(false);
   cmd->add_flag("--no-plot", args->no_plot, "Do not draw placers.png");

@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "ejecta/core/limits.hpp"
 #include "ejecta/tools/bombardment.hpp"
 #include "ejecta/core/interrupt.hpp"
 #include "ejecta/core/io/atomic_file.hpp"
@@ -60,7 +61,7 @@ void add_scenario_options(CLI::App* cmd, ScenarioArgs& a) {
   cmd->add_option("--set", a.sets, "Override a scenario key: --set physics.gravity.theta=0.7 (repeatable)");
   cmd->add_option("--out", a.out, "Output folder (output.directory)");
   cmd->add_option("--restart", a.restart, "Continue from a checkpoint file (run.restart)");
-  cmd->add_option("--threads", a.threads, "OpenMP threads (run.threads); 0: all cores")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", a.threads, "OpenMP threads (run.threads); 0: all cores")->check(CLI::Range(0, core::kMaxThreads));
 }
 
 int run_command(const ScenarioArgs& a, bool quiet, const std::string& command_line) {

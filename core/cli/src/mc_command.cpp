@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "ejecta/core/limits.hpp"
 #include "ejecta/tools/bombardment.hpp"
 #include "ejecta/core/io/atomic_file.hpp"
 #include "ejecta/core/plugin_loader.hpp"
@@ -122,7 +123,7 @@ Subcommand add_mc_command(CLI::App& app) {
   cmd->add_option("--runs", args->runs, "Monte Carlo runs per target (bombardment.runs)")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", args->seed, "Random seed (bombardment.seed)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--threads", args->threads, "OpenMP threads (bombardment.threads); 0: all cores")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, core::kMaxThreads));
   cmd->add_flag("--no-plots", args->no_plots, "No PNG figures (output.plots: false)");
   cmd->add_flag("--json", args->json, "Print mc.json instead of the table");
   cmd->add_flag("--quiet", args->quiet, "No progress bar or table");

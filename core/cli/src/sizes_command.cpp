@@ -25,6 +25,7 @@
 
 #include "cli_values.hpp"
 #include "commands.hpp"
+#include "ejecta/core/limits.hpp"
 #include "ejecta/core/plugin_loader.hpp"
 #include "ejecta/tools/size_sample.hpp"
 #include "ejecta/sdk/error.hpp"
@@ -299,7 +300,7 @@ Subcommand add_sizes_command(CLI::App& app) {
   cmd->add_option("--scale-to", a->scale_to, "Scale the counts so that COUNT bodies are larger than --above")
       ->needs(sample);
   cmd->add_option("--above", a->above, "The radius of --scale-to (\"1100 km\")")->needs(sample);
-  cmd->add_option("--threads", a->threads, "OpenMP threads for the sampling (default 0: all cores)")->needs(sample);
+  cmd->add_option("--threads", a->threads, "OpenMP threads for the sampling (default 0: all cores)")->needs(sample)->check(CLI::Range(0, core::kMaxThreads));
   cmd->add_flag("--no-plot", a->no_plot, "Write sizes.csv only")->needs(sample);
   return {cmd, [a] { return run_sizes(*a); }};
 }

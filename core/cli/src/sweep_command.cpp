@@ -83,6 +83,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "ejecta/core/limits.hpp"
 #include "ejecta/core/initial_conditions.hpp"
 #include "ejecta/core/io/atomic_file.hpp"
 #include "ejecta/core/plugin_loader.hpp"
@@ -700,7 +701,7 @@ Subcommand add_sweep_command(CLI::App& app) {
   cmd->add_option("--set", args->sets, "Override a scenario key in every run: --set run.end_time=2 t_grav (repeatable)")
       ->allow_extra_args(false);
   cmd->add_option("--threads", args->threads, "OpenMP threads per run; 0: all cores (default: cores / jobs)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, core::kMaxThreads));
   cmd->add_option("--jobs", args->jobs, "Runs at the same time (default 1)")->check(CLI::PositiveNumber);
   cmd->add_flag("--no-plot", args->no_plot, "Do not draw sweep.png and pareto.png");
   cmd->add_flag("--quiet", args->quiet, "No progress bar or lines");

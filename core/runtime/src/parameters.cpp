@@ -124,6 +124,10 @@ ParamSpec make_spec(std::string name, ParamType type, std::string doc, Dimension
   s.type = type;
   s.dimension = d;
   s.doc = std::move(doc);
+  // A real is finite unless its declaration says otherwise (infinite_allowed()): an infinite
+  // end time, speed or coefficient is bad input, refused where it is written, not a failure
+  // later in the run.
+  s.finite_only = type == ParamType::real || type == ParamType::real_list || type == ParamType::vec3;
   return s;
 }
 }  // namespace

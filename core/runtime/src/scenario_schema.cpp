@@ -1,5 +1,6 @@
 // The core's own scenario sections, declared like any component's parameters so that the same
 // declarations validate input, fill resolved.yaml and generate docs/reference.md.
+#include "ejecta/core/limits.hpp"
 #include "ejecta/core/scenario.hpp"
 
 namespace ejecta::core {
@@ -129,7 +130,7 @@ CoreSection gravity_section() {
 
 CoreSection timestep_section() {
   ParameterSchema p;
-  p.real("dt_max", dim::time, "Largest step allowed; unset: no cap").positive();
+  p.real("dt_max", dim::time, "Largest step allowed; unset or .inf: no cap").positive().infinite_allowed();
   p.real("dt_min_fraction", dim::none,
          "The run stops with an error when the step falls below this fraction of run.end_time")
       .def(1e-12).positive().max(1.0);
@@ -164,7 +165,7 @@ CoreSection run_section() {
       .def(true);
   p.integer("checkpoint_every", "Steps between checkpoints; 0: none").def(std::int64_t{0}).min(0);
   p.integer("checkpoint_keep", "How many of the latest checkpoints to keep").def(std::int64_t{2}).min(1);
-  p.integer("threads", "OpenMP threads; 0: OpenMP's default (all cores); also --threads").def(std::int64_t{0}).min(0);
+  p.integer("threads", "OpenMP threads; 0: OpenMP's default (all cores); also --threads").def(std::int64_t{0}).min(0).max(kMaxThreads);
   p.string("restart", "Checkpoint file to continue from (also --restart)");
   return {"run", "The time loop.", p};
 }

@@ -247,7 +247,12 @@ std::optional<ParamValue> convert(Ctx& c, const YAML::Node& n, const std::string
       Eigen::Vector3d v;
       bool ok = true;
       for (std::size_t k = 0; k < 3; ++k) {
-        auto x = to_real(c, n[k], path + "[" + std::to_string(k) + "]", s);
+        const std::string at = path + "[" + std::to_string(k) + "]";
+        auto x = to_real(c, n[k], at, s);
+        if (x && (std::isnan(*x) || (s.finite_only && std::isinf(*x)))) {
+          c.error(n[k], at, at + " = " + n[k].Scalar() + " is out of range: expected a finite value");
+          x.reset();
+        }
         if (x) v[static_cast<int>(k)] = *x; else ok = false;
       }
       if (!ok) return std::nullopt;

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "ejecta/core/limits.hpp"
 #include "ejecta/tools/bombardment.hpp"
 #include "ejecta/core/plugin_loader.hpp"
 #include "ejecta/core/registry.hpp"
@@ -74,7 +75,7 @@ const std::vector<CoreSection>& bombardment_sections() {
       p.integer("runs", "Number of Monte Carlo runs (random bombardment histories) per target").def(std::int64_t{1000}).min(1);
       p.integer("seed", "Seed of the random streams: the same seed gives the same result whatever the thread count")
           .def(std::int64_t{1}).min(0);
-      p.integer("threads", "OpenMP threads (also --threads); 0: all cores").def(std::int64_t{0}).min(0);
+      p.integer("threads", "OpenMP threads (also --threads); 0: all cores").def(std::int64_t{0}).min(0).max(core::kMaxThreads);
       p.real_list("thresholds", dim::none,
                   "Multiples k of the outcome model's disruption threshold Q* counted: an impact counts for k when "
                   "q >= k Q* (the seed's Figure S1: 1, 2, 3)")

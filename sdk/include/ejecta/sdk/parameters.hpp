@@ -40,7 +40,8 @@ struct EJECTA_API ParamSpec {
   bool is_required = false;  // must be given in the scenario
   std::optional<double> min_value, max_value;  // inclusive unless *_exclusive; each element of a real_list
   bool min_exclusive = false, max_exclusive = false;
-  bool finite_only = false;  // real, real_list: +-inf refused too (NaN always is)
+  bool finite_only = false;  // +-inf refused too (NaN always is); true for every real, real_list
+                             // and vec3 unless declared infinite_allowed()
   std::vector<std::string> choices;  // for ParamType::choice (and or_words() of names())
   // For ParamType::string: the value names a component of this kind ("kernel"); the scenario
   // loader checks that it exists (with a did-you-mean) and the docs say what it names.
@@ -56,7 +57,8 @@ struct EJECTA_API ParamSpec {
   ParamSpec& max(double v, bool exclusive = false) { max_value = v; max_exclusive = exclusive; return *this; }
   ParamSpec& range(double lo, double hi) { min_value = lo; max_value = hi; return *this; }
   ParamSpec& positive() { return min(0.0, true); }
-  ParamSpec& finite() { finite_only = true; return *this; }
+  ParamSpec& finite() { finite_only = true; return *this; }  // the default for reals; kept for clarity
+  ParamSpec& infinite_allowed() { finite_only = false; return *this; }
   ParamSpec& names(std::string kind) { component_kind = std::move(kind); return *this; }
   // With names(): words accepted beside the component names ("auto", "plummer"), kept in
   // `choices`.
