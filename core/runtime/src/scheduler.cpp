@@ -90,10 +90,10 @@ void Scheduler::bind_guard() {
     // so a zero or negative value means something upstream broke.
     if (store.has(field::density)) g.density = store.get(field::density).data();
     if (store.has(field::smoothing_length)) g.smoothing_length = store.get(field::smoothing_length).data();
-    for (const auto& e : hydro->evolved_fields())
-      if (e.value != field::density.name || !g.density) {
-        g.evolved.push_back(store.real(e.value).data());
-        g.evolved_names.push_back(e.value);
+    for (const auto& e : evolved_arrays(store, *hydro))
+      if (e.name != field::density.name || !g.density) {
+        g.evolved.push_back(e.value);
+        g.evolved_names.push_back(e.name);
       }
   }
   guard_ = std::move(g);
@@ -394,8 +394,7 @@ RunResult Scheduler::run_steps(const std::optional<fs::path>& restart, sdk::Step
                              v_half_store.data() + (v_half_store.empty() ? 0 : 2 * n), n};
   sdk::Hydro* hydro = sim_.hydro();
   if (hydro)
-    for (const auto& e : hydro->evolved_fields())
-      evolved.push_back({store.real(e.value).data(), store.real(e.rate).data(), std::vector<double>(n)});
+    for (const auto& e : evolved_arrays(store, *hydro)) evolved.push_back({e.value, e.rate, std::vector<double>(n)});
   const sdk::Domain domain = sim_.scene().domain;
   // XSPH: positions drift with v + dv, dv from the hydro solver.
   sdk::Vec3Span drift_extra;

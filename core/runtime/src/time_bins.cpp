@@ -33,6 +33,19 @@ void refuse_short_step(double dt, const std::string& by, const sdk::StepInfo& at
                           " s: the run would not finish; the run stops here");
 }
 
+std::vector<EvolvedArray> evolved_arrays(sdk::ParticleStore& store, const sdk::Hydro& hydro) {
+  std::vector<EvolvedArray> out;
+  for (const auto& e : hydro.evolved_fields()) {
+    const sdk::FieldType type = store.spec(e.value).type;
+    if (type == sdk::FieldType::integer || store.spec(e.rate).type != type)
+      throw sdk::RuntimeError("hydro: evolved field '" + e.value + "' and its rate '" + e.rate +
+                              "' must both be real, both vec3 or both symtensor fields");
+    for (int c = 0; c < sdk::components(type); ++c)
+      out.push_back({store.component(e.value, c).data(), store.component(e.rate, c).data(), e.value});
+  }
+  return out;
+}
+
 TimeBins::TimeBins(Simulation& sim) : sim_(sim) {}
 
 void TimeBins::bind() {
@@ -44,8 +57,7 @@ void TimeBins::bind() {
   drift_extra_ = {};
   evolved_.clear();
   if (sdk::Hydro* hydro = sim_.hydro()) {
-    for (const auto& e : hydro->evolved_fields())
-      evolved_.push_back({store.real(e.value).data(), store.real(e.rate).data(), std::vector<double>(n_)});
+    for (const auto& e : evolved_arrays(store, *hydro)) evolved_.push_back({e.value, e.rate, std::vector<double>(n_)});
     if (!hydro->drift_velocity().empty()) drift_extra_ = store.vec3(hydro->drift_velocity());
   }
   for (auto& c : vh_) c.resize(n_);

@@ -47,6 +47,17 @@ namespace ejecta::core {
 [[noreturn]] void refuse_vote(const std::string& criterion, double dt, const sdk::StepInfo& at);
 [[noreturn]] void refuse_short_step(double dt, const std::string& by, const sdk::StepInfo& at, double dt_min);
 
+// The arrays of a hydro's evolved fields (Hydro::evolved_fields), one entry per component: a
+// real field gives one, a vec3 field three and a symtensor six (hydro.asph's smoothing tensor),
+// each paired with the same component of its rate field. Throws sdk::RuntimeError when a value
+// and its rate differ in type or either is an integer field.
+struct EvolvedArray {
+  double* value;
+  const double* rate;
+  std::string name;  // the value field's name (for messages)
+};
+std::vector<EvolvedArray> evolved_arrays(sdk::ParticleStore& store, const sdk::Hydro& hydro);
+
 // What one sub-step reports (for diagnostics.csv and the progress line).
 struct SubStep {
   sdk::StepInfo step;        // step number and time after it, dt = the drift just taken

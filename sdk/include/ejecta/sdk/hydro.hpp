@@ -4,8 +4,8 @@
 // calls compute(), which adds the hydrodynamic acceleration to "acceleration" (zeroed by the
 // scheduler first) and writes the rates of the evolved fields.
 //
-// Time integration belongs to the scheduler: the solver lists the scalar fields it evolves
-// (internal energy, and density when it integrates the continuity equation) with their rate
+// Time integration belongs to the scheduler: the solver lists the fields it evolves (internal
+// energy, density when it integrates the continuity equation, a smoothing tensor) with their rate
 // fields, and the scheduler advances them with the velocities in the same kick-drift-kick
 // step: half kick, predicted value at the end of the step for compute(), closing half kick
 // from the half-step value. After each update it calls constrain(), where the solver applies
@@ -23,7 +23,8 @@
 
 namespace ejecta::sdk {
 
-// d(value)/dt = rate, both names of real fields the solver declares.
+// d(value)/dt = rate, both names of fields the solver declares, of one type: real, or vec3 or
+// symtensor (integrated component by component: hydro.asph evolves its smoothing tensor H so).
 struct EvolvedField {
   std::string value;
   std::string rate;
