@@ -32,12 +32,10 @@ using Solver = Eigen::SelfAdjointEigenSolver<Mat>;
 const sdk::Field<sdk::Vec3> xsph_field{"xsph_velocity", sdk::dim::speed, "",
                                        "XSPH correction added to the velocity in the drift"};
 
-// The ideal H's bounds per update (Owen 2010 bounds both; these are ours, see docs/asph.md):
-// the eta-space second moment's eigenvalues are floored at kShapeFloor x the largest (so H's
-// aspect ratio changes by at most 1 / kShapeFloor = 4 per update, and a singular moment, from
-// collinear or coplanar neighbours, stays finite), and the size factor s at [1 / kSizeChange,
+// The ideal H's bounds: the shape's eigenvalues are floored at kShapeFloor x the largest before
+// the aspect-ratio limit (SPHERAL's 0.01), and the size factor s at [1 / kSizeChange,
 // kSizeChange] (h changes by at most 2x per update; SPHERAL allows 4x).
-constexpr double kShapeFloor = 0.25;
+constexpr double kShapeFloor = 0.01;
 constexpr double kSizeChange = 2.0;
 
 Mat load(const std::span<double> (&c)[6], std::size_t i) {
@@ -100,40 +98,33 @@ Mat rate_of(const Mat& H, const Mat& L) {
   return Q * D * Q.transpose();
 }
 
-// The ideal H (Owen 2010, "classic" ASPH as SPHERAL's ASPHClassicSmoothingScale, with the
-// second moment taken in eta space; docs/asph.md):
-//   shape: psi = H M H = sum_j w(eta_ij) eta_hat eta_hat^T, the kernel-weighted second moment of
-//          the neighbour directions in i's eta space, normalised to unit determinant (psi~);
-//          H' = (H psi~^2 H)^(1/2), the symmetric factor of the polar decomposition of psi~ H: it
-//          shortens H (lengthens the kernel) along directions where neighbours are sparse, and
-//          its fixed point is an isotropic psi, reached when the neighbours look the same in
-//          every direction of eta space (a lattice stretched 4x along x gives H's eigenvalues
-//          in the ratio 4).
+// The ideal H (Owen 2010; SPHERAL's ASPHClassicSmoothingScale, with the moment's power p as a
+// parameter; docs/asph.md):
+//   shape: T = M^(1/(2p)), M = sum_j w(eta_ij)^2 r r^T / r^(2+2p) over i's own neighbours (its
+//          eigenvalues measure 1 / spacing^2p along each axis), eigenvalues floored at 0.01 x the
+//          largest (a singular M, from collinear or coplanar neighbours, stays finite) and
+//          normalised to unit determinant. The shape comes from the neighbours alone (H enters
+//          only through the weights), which keeps it stable at free surfaces; p = 1 is SPHERAL's
+//          and is biased toward isotropy on a lattice (the off-axis neighbours), larger p weights
+//          the nearest neighbour along each direction more.
 //   size:  the nodes per h now, n = (w(0) + Z)^(1/3) (the continuum estimate: a uniform
 //          distribution of n nodes per h gives sum_j w(eta_j) = n^3, self included), against
-//          nodes_per_h: H' *= s = n / nodes_per_h, s within [1/2, 2].
-// No neighbours: psi = 0 keeps the shape and n = w(0)^(1/3) grows h (toward h_max).
-Mat ideal_of(const Mat& H, double Z, const Mat& M, double w0, double nodes_per_h) {
+//          nodes_per_h: H' = s det(H)^(1/3) T, s = n / nodes_per_h within [1/2, 2].
+// No neighbours: M = 0 keeps the shape and n = w(0)^(1/3) grows h (toward h_max).
+Mat ideal_of(const Mat& H, double Z, const Mat& M, double w0, double nodes_per_h, int power) {
   const double n_now = std::cbrt(Z + w0);
   const double s = std::clamp(n_now / nodes_per_h, 1.0 / kSizeChange, kSizeChange);
-  const Mat psi = H * M * H;
-  Mat Hn;
-  if (psi.trace() > 0) {
-    Solver es;
-    es.computeDirect(psi);
-    const double top = es.eigenvalues().maxCoeff();
-    Vec l = es.eigenvalues();
-    for (int k = 0; k < 3; ++k) l[k] = std::max(l[k], kShapeFloor * top);
-    l /= std::cbrt(l[0] * l[1] * l[2]);
-    const Mat shape2 = es.eigenvectors() * l.cwiseProduct(l).asDiagonal() * es.eigenvectors().transpose();
-    const Mat G = H * shape2 * H;
-    Solver eg;
-    eg.computeDirect(G);
-    Hn = rebuild(eg, [](double v) { return std::sqrt(std::max(v, 0.0)); });
-  } else {
-    Hn = H;
-  }
-  return s * Hn;
+  const double size = std::cbrt(H.determinant());
+  if (!(M.trace() > 0)) return s * H;
+  Solver es;
+  es.computeDirect(M);
+  Vec l = es.eigenvalues();
+  const double root = 0.5 / power;
+  for (int k = 0; k < 3; ++k) l[k] = std::pow(std::max(l[k], 0.0), root);
+  const double top = l.maxCoeff();
+  for (int k = 0; k < 3; ++k) l[k] = std::max(l[k], kShapeFloor * top);
+  l /= std::cbrt(l[0] * l[1] * l[2]);
+  return (s * size) * (es.eigenvectors() * l.asDiagonal() * es.eigenvectors().transpose());
 }
 
 }  // namespace
@@ -171,6 +162,13 @@ const sdk::Declarations<AsphOptions>& AsphHydro::declarations() {
            "(cubic spline, Wendland), 918 for the quintic spline; 1.2 gives sph's 58 with the cubic spline")
         .positive()
         .max(6.0);
+    d.integer("moment_power", &O::moment_power,
+              "Power p of the ideal H's second moment, M = sum_j W(eta_ij)^2 r r^T / r^(2+2p), shape M^(1/(2p)): 1 is "
+              "SPHERAL's classic ASPH, which is biased toward isotropy (a lattice stretched 4x along one axis gives an "
+              "aspect ratio of 2.83 at nodes_per_h 2.01); larger p weights the nearest neighbour along each direction "
+              "more (8: 3.8, with slightly noisier shapes in disordered node sets)")
+        .min(1)
+        .max(12);
     d.choice("h_evolution", &O::ideal, {{"ideal", true}, {"integrate", false}},
              "ideal: H follows the flow through each step (dH/dt from the velocity gradient) and is replaced by the "
              "ideal H of its neighbours' second moment at the step's end (SPHERAL's IdealH); integrate: dH/dt only");
@@ -320,6 +318,7 @@ AsphArrays AsphHydro::arrays(const AsphFields& f) {
   a.gxx = g_[0].data(), a.gxy = g_[1].data(), a.gxz = g_[2].data();
   a.gyy = g_[3].data(), a.gyz = g_[4].data(), a.gzz = g_[5].data();
   a.det = det_.data();
+  a.power = options_.moment_power;
   if (options_.balsara) a.balsara = f.balsara.data();
   a.ax = f.acceleration.x, a.ay = f.acceleration.y, a.az = f.acceleration.z;
   a.du = f.du.data();
@@ -393,7 +392,7 @@ int AsphHydro::iterate_ideal_h(sdk::ParticleStore& store, int rounds, double tol
 #pragma omp parallel for schedule(static) reduction(max : change) if (n >= 4096)
     for (std::size_t i = 0; i < n; ++i) {
       const Mat H = load(f.H, i);
-      Mat Hn = ideal_of(H, zeroth_[i], load6(second_.data() + 6 * i), w0, nph);
+      Mat Hn = ideal_of(H, zeroth_[i], load6(second_.data() + 6 * i), w0, nph, options_.moment_power);
       limit(Hn, lo, hi, options_.h_min_ratio);
       change = std::max(change, (Hn - H).norm() / H.norm());
       store_to(f.H, i, Hn);
@@ -455,7 +454,7 @@ void AsphHydro::compute(sdk::ParticleStore& store, const sdk::StepInfo& step) {
     L << d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7], d[8];
     store_to(f.dH, i, rate_of(H, L));
     if (ideal) {
-      Mat Hn = ideal_of(H, zeroth_[i], load6(second_.data() + 6 * i), w0, nph);
+      Mat Hn = ideal_of(H, zeroth_[i], load6(second_.data() + 6 * i), w0, nph, options_.moment_power);
       limit(Hn, lo, hi, options_.h_min_ratio);
       store6(ideal_.data() + 6 * i, Hn);
     }
@@ -478,7 +477,7 @@ std::string AsphHydro::approximations() const {
   std::string s = options_.ideal
                       ? "ASPH: H replaced each step by the ideal H of its neighbours' second moment (nodes_per_h = " +
                             sdk::format_number(options_.nodes_per_h) +
-                            ", per update: aspect change <= 4x, size change <= 2x), within [1/h_max, 1/h_min] and aspect >= " +
+                            ", moment power " + std::to_string(options_.moment_power) + ", size change <= 2x per update), within [1/h_max, 1/h_min] and aspect >= " +
                             sdk::format_number(options_.h_min_ratio)
                       : "ASPH: H integrated from the velocity gradient only (no ideal-H update), within [1/h_max, 1/h_min] "
                         "and aspect >= " + sdk::format_number(options_.h_min_ratio);

@@ -43,6 +43,7 @@ extern const sdk::FieldSpec smoothing_tensor_rate;
 struct AsphOptions {
   bool summation = false;
   double nodes_per_h = 2.01;  // target h / (m / rho)^(1/3) of the ideal H (SPHERAL's nPerh)
+  int moment_power = 8;       // p of the ideal H's second moment (1: SPHERAL's)
   bool ideal = true;          // h_evolution: ideal (true) or integrate
   double h_max = 0.0;         // [m]; 0: h_max_factor x the initial node spacing
   double h_max_factor = 4.0;

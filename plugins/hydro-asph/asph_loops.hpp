@@ -18,9 +18,10 @@
 // The force loop also returns, per row, the SPH velocity gradient
 //   (dv/dx)_i = -(1 / rho_i) sum_j m_j (v_i - v_j) (x) grad_i W_ij     (d v_a / d x_b in [3a + b])
 // and the moments of i's own neighbours that the ideal H needs (asph_hydro.cpp):
-//   Z_i = sum_{j != i} w(eta_i),   M_i = sum_{j != i} w(eta_i) r r^T / eta_i^2
-// (M_i is the eta-space second moment psi_i = sum w(eta_i) eta_hat eta_hat^T seen in physical
-// coordinates: psi_i = H_i M_i H_i).
+//   Z_i = sum_{j != i} w(eta_i),   M_i = sum_{j != i} w(eta_i)^2 s r r^T / (s r^2)^(1 + p)
+// with s = det(H_i)^(2/3) (separations in units of i's volume-equivalent h, so that the powers
+// stay in range; the scale drops out of the shape) and p = moment_power (1: SPHERAL's
+// ASPHClassicSmoothingScale, w^2 r r^T / r^4).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -55,8 +56,17 @@ struct AsphArrays {
   double* dvdx = nullptr;
   double* zeroth = nullptr;
   double* second = nullptr;
+  int power = 1;  // p of the second moment
   const std::uint32_t* rows = nullptr;
   std::size_t row(std::size_t k) const { return rows ? rows[k] : k; }
+
+  // The term w^2 s rr^T / (s r^2)^(1+p) of the second moment, as its factor of r r^T.
+  double moment_factor(double w, double s, double r2) const {
+    const double q2 = s * r2;
+    double d = q2;
+    for (int k = 0; k < power; ++k) d *= q2;
+    return w * w * s / d;
+  }
 
   // r^T G_i r, and G_i r in (gx, gy, gz).
   double metric(std::size_t i, double dx, double dy, double dz, double& gx, double& gy, double& gz) const {
@@ -98,6 +108,7 @@ void moments(const sdk::KernelTable& kernel, const sdk::Domain& dom, const sdk::
 #pragma omp parallel for schedule(dynamic, 128) if (rows >= 256)
   for (std::size_t k = 0; k < rows; ++k) {
     const std::size_t i = a.row(k);
+    const double scale = std::cbrt(a.det[i] * a.det[i]);
     double Z = 0, M[6] = {0, 0, 0, 0, 0, 0};
     for (std::int64_t s = list.offset[k]; s < list.offset[k + 1]; ++s) {
       const std::uint32_t j = list.index[s];
@@ -108,7 +119,7 @@ void moments(const sdk::KernelTable& kernel, const sdk::Domain& dom, const sdk::
       if (!(e2 > 0)) continue;
       const double w = kernel.w_q<P>(std::sqrt(e2));
       if (!(w > 0)) continue;
-      const double t = w / e2;
+      const double t = a.moment_factor(w, scale, dx * dx + dy * dy + dz * dz);
       Z += w;
       M[0] += t * dx * dx, M[1] += t * dx * dy, M[2] += t * dx * dz;
       M[3] += t * dy * dy, M[4] += t * dy * dz, M[5] += t * dz * dz;
@@ -188,6 +199,7 @@ void forces(const sdk::KernelTable& kernel, const sdk::Domain& dom, const sdk::N
     double axi = 0, ayi = 0, azi = 0, dui = 0, drhoi = 0, vsig = ci;
     double sx = 0, sy = 0, sz = 0;
     double L[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+    const double scale = std::cbrt(a.det[i] * a.det[i]);
     double Z = 0, Mxx = 0, Mxy = 0, Mxz = 0, Myy = 0, Myz = 0, Mzz = 0;
     for (std::int64_t s = list.offset[r]; s < list.offset[r + 1]; ++s) {
       const std::uint32_t j = list.index[s];
@@ -227,7 +239,7 @@ void forces(const sdk::KernelTable& kernel, const sdk::Domain& dom, const sdk::N
       for (int p = 0; p < 3; ++p)
         for (int q = 0; q < 3; ++q) L[3 * p + q] -= mv[p] * G[q];
       if (wi > 0) {  // j within i's own kernel
-        const double t = wi / (ei * ei);
+        const double t = a.moment_factor(wi, scale, r2);
         Z += wi;
         Mxx += t * dx * dx, Mxy += t * dx * dy, Mxz += t * dx * dz;
         Myy += t * dy * dy, Myz += t * dy * dz, Mzz += t * dz * dz;

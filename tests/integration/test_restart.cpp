@@ -97,6 +97,14 @@ TEST(Restart, HydroWithSummationBalsaraAndXsphRestartsBitwise) {
   });
 }
 
+TEST(Restart, AsphRestartsBitwise) {
+  // The smoothing tensors travel in the checkpoint as a declared field (with their rates); the
+  // ideal-H update of a step is applied within it, so nothing else needs to be carried.
+  expect_bitwise_restart([](const fs::path& out) {
+    return hydro_args(out, {"physics.hydro.solver=asph", "physics.hydro.nodes_per_h=1.2"});
+  });
+}
+
 TEST(Restart, RefusesAFileThatIsNotACheckpoint) {
   const fs::path dir = scratch_dir();
   auto args = common_args(dir / "out");

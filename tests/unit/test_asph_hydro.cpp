@@ -223,6 +223,52 @@ TEST(AsphHydro, IdealHOfALatticeStretchedFourTimesHasAspectFour) {
     // The long axis lies along x.
     EXPECT_GT(std::abs(es.eigenvectors().col(0).x()), 0.999);
     EXPECT_NEAR(1 / es.eigenvalues()[2], nph * d, 0.1 * nph * d);
+    if (nph > 2) {
+      // SPHERAL's own moment (p = 1) on the same lattice: biased toward isotropy.
+      AsphOptions spheral = ao;
+      spheral.moment_power = 1;
+      AsphHydro classic(spheral);
+      sdk::ParticleStore s1;
+      build(s1, classic, st, periodic_box(4 * d * nx, ny * d, ny * d, d));
+      classic.iterate_ideal_h(s1, 40, 1e-3);
+      const double r1 = aspect(tensor(s1, 0));
+      std::printf("stretched lattice, nodes_per_h 2.01, moment_power 1 (SPHERAL): eigenvalue ratio %.4f\n", r1);
+      EXPECT_GT(r1, 2.0);
+      EXPECT_LT(r1, 3.5);
+    }
+  }
+}
+
+TEST(AsphHydro, IdealHOfABodyStaysNearlyIsotropicAtItsSurface) {
+  // A ball of radius 8 cut from a cubic lattice: the surface layer's neighbours fill a plane and
+  // a half-space. Thirty ideal-H updates must not flatten or stretch the surface kernels (an
+  // eta-space moment fed back into H does: aspect 10, the limit, within ten updates).
+  State st;
+  const int R = 8;
+  for (int a = -R; a <= R; ++a)
+    for (int b = -R; b <= R; ++b)
+      for (int c = -R; c <= R; ++c)
+        if (a * a + b * b + c * c <= R * R) {
+          st.x.push_back({double(a), double(b), double(c)});
+          st.v.push_back({0, 0, 0});
+          st.m.push_back(1.0), st.rho.push_back(1.0), st.u.push_back(1.0);
+        }
+  for (int power : {8, 1}) {
+    SCOPED_TRACE(power);
+    AsphOptions ao;
+    ao.moment_power = power;
+    ao.start_iterations = 0;
+    AsphHydro asph(ao);
+    sdk::ParticleStore s;
+    sdk::SceneInfo scene;
+    scene.spacing = 1.0;
+    build(s, asph, st, scene);
+    asph.iterate_ideal_h(s, 30, 0.0);
+    double worst = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) worst = std::max(worst, aspect(tensor(s, i)));
+    std::printf("ball of radius 8, moment_power %d: largest eigenvalue ratio after 30 ideal-H updates %.4f\n", power,
+                worst);
+    EXPECT_LT(worst, 2.0);
   }
 }
 
