@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "csv.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -48,20 +49,23 @@ Dataset read_dataset(const fs::path& file, const std::string& name) {
   return out;
 }
 
-// Runs `scenario` with asph for `steps` steps and checks its first and last snapshots.
-void run_with_asph(const std::string& scenario, const std::vector<std::string>& sets, int steps) {
+// Runs `scenario` with asph for `steps` steps and checks its first and last snapshots; returns
+// the output folder.
+fs::path run_with_asph(const std::string& scenario, const std::vector<std::string>& sets, int steps) {
   const fs::path out = scratch_dir() / "run";
   std::vector<std::string> args{"run", source_path(scenario).string(), "--quiet", "--threads", "1", "--out",
                                 out.string(), "--set", "run.max_steps=" + std::to_string(steps)};
   for (const auto& s : sets) args.insert(args.end(), {"--set", s});
   const auto r = run_cli(args);
-  ASSERT_EQ(r.exit_code, 0) << show(r);
+  EXPECT_EQ(r.exit_code, 0) << show(r);
+  if (r.exit_code != 0) return out;
   std::vector<fs::path> snaps;
   for (const auto& e : fs::directory_iterator(out))
     if (e.path().extension() == ".h5" && e.path().filename().string().starts_with("snapshot_")) snaps.push_back(e.path());
-  ASSERT_FALSE(snaps.empty());
+  EXPECT_FALSE(snaps.empty());
+  if (snaps.empty()) return out;
   std::sort(snaps.begin(), snaps.end());
-  for (const fs::path& snap : {snaps.front(), snaps.back()}) {
+  for (const fs::path& snap : {snaps.front(), snaps.back()}) [&] {
     SCOPED_TRACE(snap.string());
     const Dataset H = read_dataset(snap, "SmoothingTensors");
     const Dataset h = read_dataset(snap, "SmoothingLengths");
@@ -80,7 +84,8 @@ void run_with_asph(const std::string& scenario, const std::vector<std::string>& 
       // h = det(H)^(-1/3): dimensionless, so whatever units the snapshot writes.
       EXPECT_NEAR(h.values[i] * std::cbrt(det), 1.0, 1e-9) << i;
     }
-  }
+  }();
+  return out;
 }
 
 }  // namespace
@@ -98,4 +103,21 @@ TEST(Asph, SodRunsWithTensorSmoothing) {
 TEST(Asph, SedovRunsWithTensorSmoothing) {
   run_with_asph("scenarios/verification/sedov.yaml",
                 {"physics.hydro.solver=asph", "bodies.gas.nodes_across=16", "physics.hydro.nodes_per_h=1.2"}, 6);
+}
+
+TEST(Asph, QuickstartRunsWithIndividualTimesteps) {
+  // computes_subsets(): sub-steps compute the active particles only.
+  const fs::path out = run_with_asph("scenarios/quickstart.yaml",
+                                     {"physics.hydro.solver=asph", "run.timesteps=individual"}, 40);
+  const Csv csv = parse_csv(read_text(out / "diagnostics.csv"));
+  ASSERT_GT(csv.rows.size(), 10u);
+  double all = 0;  // every particle: the largest count (row 0, the initial state, reports 0)
+  for (std::size_t k = 0; k < csv.rows.size(); ++k) all = std::max(all, csv.value(k, "active"));
+  bool subset = false;
+  for (std::size_t k = 1; k < csv.rows.size(); ++k) {
+    const double a = csv.value(k, "active");
+    subset = subset || (a > 0 && a < all);
+    EXPECT_TRUE(std::isfinite(csv.value(k, "e_tot"))) << k;
+  }
+  EXPECT_TRUE(subset) << "no sub-step computed a subset";
 }
