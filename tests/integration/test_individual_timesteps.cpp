@@ -158,3 +158,31 @@ TEST(IndividualTimesteps, TheLimiterWakesTheQuietGasASedovBlastEnters) {
   EXPECT_GT(metric(loose, "shock_radius_rel_error"), 0.05) << "without the limiter the quiet gas should miss the shock";
   EXPECT_GT(metric(loose, "energy_drift"), 0.1);
 }
+
+TEST(IndividualTimesteps, AsphRestartsBitForBitAndIgnoresTheThreadCount) {
+  // hydro.asph with individual steps: the smoothing tensors are evolved fields kicked per bin and
+  // replaced by their ideal H after each closing kick of the active particles. The Sedov blast at
+  // 16^3: 1 and 2 threads give the same bytes, and a restart continues the run byte for byte.
+  const fs::path dir = scratch_dir();
+  const std::vector<std::string> sets{"bodies.gas.nodes_across=16", "run.timesteps=individual", "run.checkpoint_every=20",
+                                      "physics.hydro.solver=asph", "physics.hydro.nodes_per_h=1.2"};
+  ASSERT_EQ(run(kSedov, dir / "a", sets, {"--threads", "1"}).exit_code, 0);
+  ASSERT_EQ(run(kSedov, dir / "two", sets, {"--threads", "2"}).exit_code, 0);
+  expect_same_snapshots(dir / "a", dir / "two");
+  auto first = sets;
+  first.push_back("run.end_time=0.025");
+  ASSERT_EQ(run(kSedov, dir / "b", first).exit_code, 0);
+  fs::path checkpoint;
+  for (const auto& e : fs::directory_iterator(dir / "b"))
+    if (e.path().filename().string().starts_with("checkpoint_")) checkpoint = std::max(checkpoint, e.path());
+  ASSERT_FALSE(checkpoint.empty()) << "the first leg wrote no checkpoint";
+  const CommandResult r = run(kSedov, dir / "b", sets, {"--restart", checkpoint.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_snapshots(dir / "a", dir / "b");
+  EXPECT_EQ(read_text(dir / "a" / "diagnostics.csv"), read_text(dir / "b" / "diagnostics.csv"));
+  const auto active = column(dir / "a" / "diagnostics.csv", "active");
+  const std::int64_t n = manifest(dir / "a")["particles"];
+  bool some_partial = false;
+  for (std::size_t k = 1; k < active.size(); ++k) some_partial |= std::stoll(active[k]) < n;
+  EXPECT_TRUE(some_partial) << "some steps must compute a subset";
+}
