@@ -52,10 +52,7 @@ struct SphCoefficients {
   double alpha = 1.0, beta = 2.0, xsph = 0.0;
 };
 
-template <bool Periodic>
-inline void separation(const sdk::Domain& dom, double& dx, double& dy, double& dz) {
-  if constexpr (Periodic) dom.nearest_image(dx, dy, dz);
-}
+using sdk::separation;
 
 // rho_i = sum_j m_j W(r_ij, h_i) over a gather list (self included), for every particle.
 template <int P, bool Periodic>

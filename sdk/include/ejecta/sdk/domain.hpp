@@ -39,4 +39,11 @@ struct Domain {
   }
 };
 
+// The nearest-image separation in a pair loop compiled for open space or a periodic box: the
+// open-space form carries no branch (SPH-family pair loops, hydro.sph and hydro.asph).
+template <bool Periodic>
+inline void separation(const Domain& dom, double& dx, double& dy, double& dz) {
+  if constexpr (Periodic) dom.nearest_image(dx, dy, dz);
+}
+
 }  // namespace ejecta::sdk
