@@ -57,41 +57,40 @@ inline gravity::Target target_of(const GroupWork& w, std::uint32_t k) {
   return t;
 }
 
-// Sums for every target of one group against its lists, compiled for three x86-64 levels
-// (EJECTA_SIMD_CLONES) like gravity.direct's pair loop; evaluate_group_avx512 below is the same
-// on AVX-512 CPUs, with 1/r from the hardware estimate (gravity_sums_avx512.hpp).
-EJECTA_SIMD_CLONES __attribute__((noinline)) void evaluate_group(const GroupWork& w, gravity::Sums* out) {
-  for (std::uint32_t k = 0; k < w.count; ++k) {
-    const gravity::Target t = target_of(w, k);
-    gravity::Sums s;
-#define EJECTA_CALL(P)                                                                   \
-  if (w.uniform) gravity::accumulate_softened<P, true>(*w.kernel, w.src, 0, w.src.n, t, s); \
-  else gravity::accumulate_softened<P, false>(*w.kernel, w.src, 0, w.src.n, t, s)
-    EJECTA_KERNEL_WIDTH_SWITCH(*w.kernel, EJECTA_CALL)
-#undef EJECTA_CALL
-    if (w.quadrupole) gravity::accumulate_multipoles<true>(w.nodes, t, s);
-    else gravity::accumulate_multipoles<false>(w.nodes, t, s);
-    out[k] = s;
+// Sums for every target of one group against its lists, through the loops of namespace NS
+// (gravity:: or gravity::avx512::, which have the same functions). A macro, not a template: the
+// AVX-512 loops may only be inlined into a function compiled for AVX-512.
+#define EJECTA_SOFTENED(NS, P)                                                     \
+  if (w.uniform) NS::accumulate_softened<P, true>(*w.kernel, w.src, 0, w.src.n, t, s); \
+  else NS::accumulate_softened<P, false>(*w.kernel, w.src, 0, w.src.n, t, s)
+#define EJECTA_EVALUATE_GROUP(NS)                                                                   \
+  for (std::uint32_t k = 0; k < w.count; ++k) {                                                     \
+    const gravity::Target t = target_of(w, k);                                                      \
+    gravity::Sums s;                                                                                \
+    switch (w.kernel->width()) {                                                                    \
+      case 4: EJECTA_SOFTENED(NS, 4); break;    \
+      case 6: EJECTA_SOFTENED(NS, 6); break;    \
+      case 9: EJECTA_SOFTENED(NS, 9); break;    \
+      default: EJECTA_SOFTENED(NS, 12); break;  \
+    }                                                                                               \
+    if (w.quadrupole) NS::accumulate_multipoles<true>(w.nodes, t, s);                               \
+    else NS::accumulate_multipoles<false>(w.nodes, t, s);                                           \
+    out[k] = s;                                                                                     \
   }
+
+// Compiled for three x86-64 levels (EJECTA_SIMD_CLONES) like gravity.direct's pair loop.
+EJECTA_SIMD_CLONES __attribute__((noinline)) void evaluate_group(const GroupWork& w, gravity::Sums* out) {
+  EJECTA_EVALUATE_GROUP(gravity)
 }
 
 #ifdef EJECTA_HAVE_AVX512_SUMS
+// The same on AVX-512 CPUs, with 1/r from the hardware estimate (gravity_sums_avx512.hpp).
 EJECTA_AVX512 __attribute__((noinline)) void evaluate_group_avx512(const GroupWork& w, gravity::Sums* out) {
-  namespace v = gravity::avx512;
-  for (std::uint32_t k = 0; k < w.count; ++k) {
-    const gravity::Target t = target_of(w, k);
-    gravity::Sums s;
-#define EJECTA_CALL(P)                                                             \
-  if (w.uniform) v::accumulate_softened<P, true>(*w.kernel, w.src, 0, w.src.n, t, s); \
-  else v::accumulate_softened<P, false>(*w.kernel, w.src, 0, w.src.n, t, s)
-    EJECTA_KERNEL_WIDTH_SWITCH(*w.kernel, EJECTA_CALL)
-#undef EJECTA_CALL
-    if (w.quadrupole) v::accumulate_multipoles<true>(w.nodes, t, s);
-    else v::accumulate_multipoles<false>(w.nodes, t, s);
-    out[k] = s;
-  }
+  EJECTA_EVALUATE_GROUP(gravity::avx512)
 }
 #endif
+#undef EJECTA_EVALUATE_GROUP
+#undef EJECTA_SOFTENED
 
 // Whether this build and CPU can run evaluate_group_avx512.
 bool avx512_sums() {

@@ -61,8 +61,24 @@ void expect_same_snapshots(const fs::path& a, const fs::path& b) {
 
 nlohmann::json manifest(const fs::path& dir) { return nlohmann::json::parse(read_text(dir / "manifest.json")); }
 
-const char* kQuickstart = "scenarios/quickstart.yaml";
 const char* kSedov = "scenarios/verification/sedov.yaml";
+// The Sedov run of `sets` to t = 0.025 in dir/b, then continued from its last checkpoint to the
+// end: dir/b must repeat dir/a, the uninterrupted run, byte for byte.
+void expect_restart_repeats(const fs::path& dir, const std::vector<std::string>& sets) {
+  auto first = sets;
+  first.push_back("run.end_time=0.025");
+  ASSERT_EQ(run(kSedov, dir / "b", first).exit_code, 0);
+  fs::path checkpoint;
+  for (const auto& e : fs::directory_iterator(dir / "b"))
+    if (e.path().filename().string().starts_with("checkpoint_")) checkpoint = std::max(checkpoint, e.path());
+  ASSERT_FALSE(checkpoint.empty()) << "the first leg wrote no checkpoint";
+  const CommandResult r = run(kSedov, dir / "b", sets, {"--restart", checkpoint.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_snapshots(dir / "a", dir / "b");
+  EXPECT_EQ(read_text(dir / "a" / "diagnostics.csv"), read_text(dir / "b" / "diagnostics.csv"));
+}
+
+const char* kQuickstart = "scenarios/quickstart.yaml";
 
 }  // namespace
 
@@ -126,17 +142,7 @@ TEST(IndividualTimesteps, RestartContinuesBitForBit) {
   const fs::path dir = scratch_dir();
   const std::vector<std::string> sets{"bodies.gas.nodes_across=16", "run.timesteps=individual", "run.checkpoint_every=20"};
   ASSERT_EQ(run(kSedov, dir / "a", sets).exit_code, 0);
-  auto first = sets;
-  first.push_back("run.end_time=0.025");
-  ASSERT_EQ(run(kSedov, dir / "b", first).exit_code, 0);
-  fs::path checkpoint;
-  for (const auto& e : fs::directory_iterator(dir / "b"))
-    if (e.path().filename().string().starts_with("checkpoint_")) checkpoint = std::max(checkpoint, e.path());
-  ASSERT_FALSE(checkpoint.empty()) << "the first leg wrote no checkpoint";
-  const CommandResult r = run(kSedov, dir / "b", sets, {"--restart", checkpoint.string()});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  expect_same_snapshots(dir / "a", dir / "b");
-  EXPECT_EQ(read_text(dir / "a" / "diagnostics.csv"), read_text(dir / "b" / "diagnostics.csv"));
+  expect_restart_repeats(dir, sets);
 }
 
 TEST(IndividualTimesteps, TheLimiterWakesTheQuietGasASedovBlastEnters) {
@@ -179,17 +185,7 @@ TEST(IndividualTimesteps, AsphRestartsBitForBitAndIgnoresTheThreadCount) {
   ASSERT_EQ(run(kSedov, dir / "a", sets, {"--threads", "1"}).exit_code, 0);
   ASSERT_EQ(run(kSedov, dir / "two", sets, {"--threads", "2"}).exit_code, 0);
   expect_same_snapshots(dir / "a", dir / "two");
-  auto first = sets;
-  first.push_back("run.end_time=0.025");
-  ASSERT_EQ(run(kSedov, dir / "b", first).exit_code, 0);
-  fs::path checkpoint;
-  for (const auto& e : fs::directory_iterator(dir / "b"))
-    if (e.path().filename().string().starts_with("checkpoint_")) checkpoint = std::max(checkpoint, e.path());
-  ASSERT_FALSE(checkpoint.empty()) << "the first leg wrote no checkpoint";
-  const CommandResult r = run(kSedov, dir / "b", sets, {"--restart", checkpoint.string()});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  expect_same_snapshots(dir / "a", dir / "b");
-  EXPECT_EQ(read_text(dir / "a" / "diagnostics.csv"), read_text(dir / "b" / "diagnostics.csv"));
+  expect_restart_repeats(dir, sets);
   const auto active = column(dir / "a" / "diagnostics.csv", "active");
   const std::int64_t n = manifest(dir / "a")["particles"];
   bool some_partial = false;
