@@ -7,6 +7,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "ejecta/core/suggest.hpp"
@@ -487,13 +488,49 @@ std::string read_scenario_file(const std::filesystem::path& file) {
   return ss.str();
 }
 
+namespace {
+
+// A key given twice in one map: YAML leaves it to the reader, and yaml-cpp would keep the first
+// value without a word. Every repeat is a located problem, at the repeat, naming the first.
+// Each map or sequence is walked once: an alias shares its anchor's node (and its position in
+// the text), so aliases that refer to themselves or fan out exponentially cost nothing more.
+void find_duplicate_keys(const YAML::Node& node, const std::string& display_name, ProblemList& problems,
+                         std::set<int>& walked) {
+  if (!node.IsSequence() && !node.IsMap()) return;
+  if (!walked.insert(node.Mark().pos).second) return;
+  if (node.IsSequence()) {
+    for (const auto& item : node) find_duplicate_keys(item, display_name, problems, walked);
+    return;
+  }
+  std::map<std::string, YAML::Mark> seen;
+  for (const auto& kv : node) {
+    if (kv.first.IsScalar()) {
+      const YAML::Mark at = kv.first.Mark();
+      const auto [it, fresh] = seen.emplace(kv.first.Scalar(), at);
+      if (!fresh)
+        problems.add({display_name, at.line + 1, at.column + 1, {}},
+                     "'" + kv.first.Scalar() + "' is given twice in this map (first on line " +
+                         std::to_string(it->second.line + 1) + "); keep one");
+    }
+    find_duplicate_keys(kv.second, display_name, problems, walked);
+  }
+}
+
+}  // namespace
+
 YAML::Node load_document(Ctx& c, const std::string& text, const std::string& display_name) {
+  YAML::Node root;
   try {
-    return YAML::Load(text);
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     c.problems.add({display_name, e.mark.line + 1, e.mark.column + 1, {}}, "not valid YAML: " + e.msg);
     throw ScenarioError(c.problems);
   }
+  const std::size_t before = c.problems.size();
+  std::set<int> walked;
+  find_duplicate_keys(root, display_name, c.problems, walked);
+  if (c.problems.size() > before) throw ScenarioError(c.problems);
+  return root;
 }
 
 YAML::Node open_document(Ctx& c, const std::string& text, const std::string& display_name, PluginLoader& loader,
