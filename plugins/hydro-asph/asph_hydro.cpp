@@ -11,6 +11,7 @@
 #include "ejecta/sdk/fields.hpp"
 #include "ejecta/sdk/format.hpp"
 #include "ejecta/sdk/log.hpp"
+#include "ejecta/sdk/smoothing_limits.hpp"
 
 namespace ejecta::plugins::asph {
 
@@ -243,22 +244,8 @@ void AsphHydro::declare_fields(sdk::ParticleStore& store) {
 
 void AsphHydro::setup(sdk::ParticleStore& store, const sdk::SceneInfo& scene) {
   domain_ = scene.domain;
-  h_max_ = options_.h_max > 0 ? options_.h_max : options_.h_max_factor * scene.spacing;
-  if (!(h_max_ > 0))
-    throw sdk::InputError(std::string(kLabel) + ": no h_max: set physics.hydro.h_max (the scene has no node spacing)");
-  // As sph: in a periodic box a kernel's longest axis stays below half the shortest periodic edge.
-  for (int k = 0; k < 3; ++k)
-    if (domain_.periodic[k]) {
-      const double cap = 0.499 * domain_.length(k) / bindings_.kernel.support();
-      if (cap < h_max_) {
-        sdk::log::info(std::string(kLabel) + ": h_max lowered from " + sdk::format_number(h_max_) + " m to " +
-                       sdk::format_number(cap) + " m so that kernels stay within half the periodic box");
-        h_max_ = cap;
-      }
-    }
-  if (options_.h_min > h_max_)
-    throw sdk::InputError(std::string(kLabel) + ": h_min (" + sdk::format_number(options_.h_min) +
-                          " m) is above h_max (" + sdk::format_number(h_max_) + " m)");
+  h_max_ = sdk::resolve_h_max(kLabel, options_.h_max, options_.h_max_factor, options_.h_min, scene,
+                              bindings_.kernel.support());
   pending_ = false;
   const AsphFields& f = fields_.get(store, options_);
   const std::size_t n = f.m.size();

@@ -10,6 +10,7 @@
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/fields.hpp"
 #include "ejecta/sdk/log.hpp"
+#include "ejecta/sdk/smoothing_limits.hpp"
 
 namespace ejecta::plugins::sph {
 namespace {
@@ -122,22 +123,8 @@ void SphHydro::declare_fields(sdk::ParticleStore& store) {
 
 void SphHydro::setup(sdk::ParticleStore& store, const sdk::SceneInfo& scene) {
   domain_ = scene.domain;
-  h_max_ = options_.h_max > 0 ? options_.h_max : options_.h_max_factor * scene.spacing;
-  if (!(h_max_ > 0))
-    throw sdk::InputError(std::string(kLabel) + ": no h_max: set physics.hydro.h_max (the scene has no node spacing)");
-  // In a periodic box a kernel must not reach two images of one neighbour: h_max is capped so
-  // that the support stays below half the shortest periodic edge.
-  for (int k = 0; k < 3; ++k)
-    if (domain_.periodic[k]) {
-      const double cap = 0.499 * domain_.length(k) / bindings_.kernel.support();
-      if (cap < h_max_) {
-        sdk::log::info(std::string(kLabel) + ": h_max lowered from " + sdk::format_number(h_max_) + " m to " + sdk::format_number(cap) +
-                       " m so that kernels stay within half the periodic box");
-        h_max_ = cap;
-      }
-    }
-  if (options_.h_min > h_max_)
-    throw sdk::InputError(std::string(kLabel) + ": h_min (" + sdk::format_number(options_.h_min) + " m) is above h_max (" + sdk::format_number(h_max_) + " m)");
+  h_max_ = sdk::resolve_h_max(kLabel, options_.h_max, options_.h_max_factor, options_.h_min, scene,
+                              bindings_.kernel.support());
   // First smoothing lengths from the initial densities; summation refines them in compute().
   const SphFields& f = fields_.get(store, options_);
   const auto h = f.h;
