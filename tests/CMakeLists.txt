@@ -30,10 +30,23 @@ foreach(_suite unit integration verification)
       spdlog::spdlog nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main ejecta_hot_flags)
     target_compile_definitions(ejecta_${_suite}_tests PRIVATE ${EJECTA_TEST_DEFINES} BOOST_DLL_USE_STD_FS)
     add_dependencies(ejecta_${_suite}_tests ejecta ejecta_plugins ejecta_test_plugins)
+    # The Quickstart.* tests share one run of the quickstart (test_support.hpp: shared_cli_run),
+    # made by the first of them and read by the rest. Run at once, the others would only wait
+    # for it and hold ctest's second slot idle (3.5 minutes of the ASan job): a resource lock
+    # runs them one after another, so only the first pays for the run.
+    set(_shared "Quickstart.*")
     gtest_discover_tests(ejecta_${_suite}_tests
       WORKING_DIRECTORY "${CMAKE_BINARY_DIR}"
+      TEST_FILTER "-${_shared}"
       PROPERTIES LABELS ${_suite} ENVIRONMENT "EJECTA_PLUGIN_PATH="
       DISCOVERY_TIMEOUT 60)
+    if(_suite STREQUAL "integration")
+      gtest_discover_tests(ejecta_${_suite}_tests
+        WORKING_DIRECTORY "${CMAKE_BINARY_DIR}"
+        TEST_FILTER "${_shared}"
+        PROPERTIES LABELS ${_suite} ENVIRONMENT "EJECTA_PLUGIN_PATH=" RESOURCE_LOCK quickstart-run
+        DISCOVERY_TIMEOUT 60)
+    endif()
   endif()
 endforeach()
 

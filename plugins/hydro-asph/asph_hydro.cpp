@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -21,6 +22,13 @@ const sdk::FieldSpec smoothing_tensor{
 const sdk::FieldSpec smoothing_tensor_rate{"smoothing_tensor_rate", sdk::FieldType::symtensor,
                                            sdk::dim::none / (sdk::dim::length * sdk::dim::time), "",
                                            "dH/dt from the velocity gradient (the kernel's metric follows the flow)"};
+const sdk::FieldSpec kernel_ellipsoid{
+    "kernel_ellipsoid", sdk::FieldType::symtensor, sdk::dim::length, "SmoothingEllipsoids",
+    "H^-1 (xx, xy, xz, yy, yz, zz): eigenvectors the kernel's axes, eigenvalues their lengths in h (ParaView's "
+    "Tensor Glyph draws the kernel from it; the kernel reaches support x these)"};
+const sdk::Field<double> longest_smoothing_axis{
+    "longest_smoothing_axis", sdk::dim::length, "SmoothingLongestAxes",
+    "Longest axis 1/lambda_min(H) of the ASPH kernel (with SmoothingShortestAxes: its aspect in a viewer)"};
 
 namespace {
 
@@ -67,18 +75,33 @@ Mat rebuild(const Solver& es, F f) {
 
 // H with its eigenvalues in [lo, hi] and none above (the smallest) / ratio: the short axes are
 // lengthened to meet the aspect-ratio floor, as SPHERAL does. H is rebuilt only when a limit
-// bites (an H within them is left bit for bit). Returns the largest eigenvalue after limiting.
-double limit(Mat& H, double lo, double hi, double ratio) {
+// bites (an H within them is left bit for bit). Returns the eigenvalues after limiting, ascending.
+// With `inverse`, also H^-1 (the kernel's ellipsoid, for output).
+Vec limit(Mat& H, double lo, double hi, double ratio, Mat* inverse = nullptr) {
   Solver es;
   es.computeDirect(H);
   const Vec l = es.eigenvalues();  // ascending
-  if (!l.allFinite()) return std::numeric_limits<double>::quiet_NaN();
+  if (!l.allFinite()) {
+    if (inverse) inverse->setConstant(std::numeric_limits<double>::quiet_NaN());
+    return Vec::Constant(std::numeric_limits<double>::quiet_NaN());
+  }
   Vec c;
   for (int k = 0; k < 3; ++k) c[k] = std::clamp(l[k], lo, hi);
   const double cap = c[0] / ratio;
   for (int k = 0; k < 3; ++k) c[k] = std::min(c[k], cap);
-  if (c != l) H = es.eigenvectors() * c.asDiagonal() * es.eigenvectors().transpose();
-  return c.maxCoeff();
+  if (c != l) {
+    // A limit bites (rare): rebuild from the iterative solver's eigenvectors. The closed form's
+    // lose orthogonality where eigenvalues nearly coincide (1e-5 of H seen on a nearly isotropic
+    // kernel), the common case here.
+    Solver accurate(H);
+    const Vec la = accurate.eigenvalues();
+    for (int k = 0; k < 3; ++k) c[k] = std::clamp(la[k], lo, hi);
+    const double cap_a = c[0] / ratio;
+    for (int k = 0; k < 3; ++k) c[k] = std::min(c[k], cap_a);
+    H = accurate.eigenvectors() * c.asDiagonal() * accurate.eigenvectors().transpose();
+  }
+  if (inverse) *inverse = H.inverse();  // the cofactor formula: accurate however H is shaped
+  return c;  // clamping and the cap keep the order
 }
 
 // dH/dt for the velocity gradient L (L_ab = d v_a / d x_b): the symmetric rate under which the
@@ -134,6 +157,7 @@ void AsphFields::bind(sdk::ParticleStore& store, const AsphOptions& options) {
   x = store.get(field::position), v = store.get(field::velocity);
   m = store.get(field::mass), material = store.get(field::material);
   rho = store.get(field::density), u = store.get(field::internal_energy), h = store.get(field::smoothing_length);
+  shortest = store.get(field::shortest_smoothing_axis), longest = store.get(longest_smoothing_axis);
   P = store.get(field::pressure), c = store.get(field::sound_speed);
   acceleration = store.get(field::acceleration), du = store.get(field::internal_energy_rate);
   vsig = store.get(field::signal_speed);
@@ -146,6 +170,7 @@ void AsphFields::bind(sdk::ParticleStore& store, const AsphOptions& options) {
   for (int k = 0; k < 6; ++k) {
     H[k] = store.component(smoothing_tensor.name, k);
     dH[k] = store.component(smoothing_tensor_rate.name, k);
+    ellipsoid[k] = store.component(kernel_ellipsoid.name, k);
   }
 }
 
@@ -232,7 +257,7 @@ void AsphHydro::declare_fields(sdk::ParticleStore& store) {
   for (const sdk::FieldSpec* f : std::initializer_list<const sdk::FieldSpec*>{
            &field::density, &field::internal_energy, &field::pressure, &field::sound_speed, &field::smoothing_length,
            &field::internal_energy_rate, &field::signal_speed, &field::material, &smoothing_tensor,
-           &smoothing_tensor_rate})
+           &smoothing_tensor_rate, &kernel_ellipsoid, &field::shortest_smoothing_axis, &longest_smoothing_axis})
     store.declare(*f);
   if (!options_.summation) store.declare(field::density_rate);
   if (options_.balsara) {
@@ -328,9 +353,14 @@ void AsphHydro::limit_all(const AsphFields& f) {
 #pragma omp parallel for schedule(static) reduction(min : shortest) if (n >= 4096)
   for (std::size_t i = 0; i < n; ++i) {
     Mat H = load(f.H, i);
-    const double top = limit(H, lo, hi, ratio);
+    Mat ellipsoid;
+    const Vec l = limit(H, lo, hi, ratio, &ellipsoid);
+    const double top = l[2];
     store_to(f.H, i, H);
+    store_to(f.ellipsoid, i, ellipsoid);
     f.h[i] = 1.0 / std::cbrt(H.determinant());
+    f.shortest[i] = 1.0 / top;  // the Courant step's length (timestep.courant)
+    f.longest[i] = 1.0 / l[0];
     if (floor_rho) f.rho[i] = std::max(f.rho[i], f.m[i] / hmax3);  // seed A4
     shortest = std::min(shortest, 1.0 / top);
   }
@@ -468,7 +498,8 @@ std::string AsphHydro::approximations() const {
                             sdk::format_number(options_.h_min_ratio)
                       : "ASPH: H integrated from the velocity gradient only (no ideal-H update), within [1/h_max, 1/h_min] "
                         "and aspect >= " + sdk::format_number(options_.h_min_ratio);
-  s += "; timestep criteria and gravity softening see the volume-equivalent h = det(H)^(-1/3)";
+  s += "; the Courant step is taken over the kernel's shortest axis 1/lambda_max(H), gravity softening and the "
+       "other criteria see the volume-equivalent h = det(H)^(-1/3)";
   if (options_.xsph > 0)
     s += "; XSPH drift with eps = " + sdk::format_number(options_.xsph) + " (positions move with a smoothed velocity)";
   return s;

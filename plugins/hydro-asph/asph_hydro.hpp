@@ -40,6 +40,8 @@ namespace ejecta::plugins::asph {
 // The smoothing tensor H (snapshots: SmoothingTensors, N x 6: xx, xy, xz, yy, yz, zz) and its rate.
 extern const sdk::FieldSpec smoothing_tensor;
 extern const sdk::FieldSpec smoothing_tensor_rate;
+extern const sdk::FieldSpec kernel_ellipsoid;
+extern const sdk::Field<double> longest_smoothing_axis;
 
 struct AsphOptions {
   bool summation = false;
@@ -62,7 +64,8 @@ struct AsphFields {
   std::span<const double> m;
   std::span<const std::int64_t> material;
   std::span<double> rho, u, P, c, h, du, drho, vsig, balsara, divv;
-  std::span<double> H[6], dH[6];  // xx, xy, xz, yy, yz, zz
+  std::span<double> shortest, longest;  // 1 / lambda_max(H), 1 / lambda_min(H)
+  std::span<double> H[6], dH[6], ellipsoid[6];  // xx, xy, xz, yy, yz, zz
   void bind(sdk::ParticleStore& store, const AsphOptions& options);
 };
 

@@ -32,7 +32,8 @@ const sdk::Declarations<CourantCriterionOptions>& CourantCriterion::declarations
     sdk::Declarations<CourantCriterionOptions> d;
     d.real("factor", &CourantCriterionOptions::factor, sdk::dim::none,
            "Courant number C of dt = C min_i h_i / v_sig,i, with v_sig,i the largest pairwise signal "
-           "speed over the neighbours (Monaghan 1997, includes the viscosity); particles with "
+           "speed over the neighbours (Monaghan 1997, includes the viscosity) and h_i the smoothing "
+           "length, or an anisotropic kernel's shortest axis (hydro.asph); particles with "
            "v_sig = 0 do not vote")
         .positive()
         .max(1.0);
@@ -51,7 +52,8 @@ void CourantCriterion::declare_fields(sdk::ParticleStore& /*store*/) {
 }
 
 void CourantFields::bind(const sdk::ParticleStore& store) {
-  smoothing_length = store.get(sdk::field::smoothing_length);
+  shortest_axis = store.has(sdk::field::shortest_smoothing_axis);
+  smoothing_length = store.get(shortest_axis ? sdk::field::shortest_smoothing_axis : sdk::field::smoothing_length);
   signal_speed = store.get(sdk::field::signal_speed);
 }
 
@@ -88,13 +90,14 @@ double CourantCriterion::vote(const sdk::ParticleStore& store,
   }
 
   if (bad > 0) {
+    const std::string length = f.shortest_axis ? "shortest kernel axis" : "smoothing length";
     for (std::int64_t i = 0; i < n; ++i) {
       const double vi = v_sig[i];
       std::string what;
       if (bad_signal_speed(vi))
-        what = "signal speed " + sdk::format_number(vi) + " m s^-1 (smoothing length " + sdk::format_number(h[i]) + " m)";
+        what = "signal speed " + sdk::format_number(vi) + " m s^-1 (" + length + " " + sdk::format_number(h[i]) + " m)";
       else if (vi > 0.0 && bad_smoothing_length(h[i]))
-        what = "smoothing length " + sdk::format_number(h[i]) + " m (signal speed " + sdk::format_number(vi) + " m s^-1)";
+        what = length + " " + sdk::format_number(h[i]) + " m (signal speed " + sdk::format_number(vi) + " m s^-1)";
       else
         continue;
       throw sdk::RuntimeError(std::string(kLabel) + ": particle " + std::to_string(i) +

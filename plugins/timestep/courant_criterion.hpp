@@ -20,7 +20,10 @@ struct CourantCriterionOptions {
 
 // What a vote reads, bound once per store layout (sdk::FieldCache).
 struct CourantFields {
+  // The length crossed per step: the kernel's shortest axis where the hydro solver declares one
+  // (sdk::field::shortest_smoothing_axis, hydro.asph), else the smoothing length.
   std::span<const double> smoothing_length, signal_speed;
+  bool shortest_axis = false;
   void bind(const sdk::ParticleStore& store);
 };
 

@@ -6,6 +6,7 @@
 #include <hdf5.h>
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -69,6 +70,14 @@ fs::path run_with_asph(const std::string& scenario, const std::vector<std::strin
     SCOPED_TRACE(snap.string());
     const Dataset H = read_dataset(snap, "SmoothingTensors");
     const Dataset h = read_dataset(snap, "SmoothingLengths");
+    // For a viewer (ParaView's Tensor Glyph, colour by aspect): H^-1 and the shortest and
+    // longest axes 1 / lambda_max, 1 / lambda_min.
+    const Dataset E = read_dataset(snap, "SmoothingEllipsoids");
+    const Dataset a_min = read_dataset(snap, "SmoothingShortestAxes");
+    const Dataset a_max = read_dataset(snap, "SmoothingLongestAxes");
+    ASSERT_EQ(E.dims, H.dims);
+    ASSERT_EQ(a_min.dims, h.dims);
+    ASSERT_EQ(a_max.dims, h.dims);
     ASSERT_EQ(H.dims.size(), 2u);
     ASSERT_EQ(h.dims.size(), 1u);
     EXPECT_EQ(H.dims[1], 6u);
@@ -83,6 +92,15 @@ fs::path run_with_asph(const std::string& scenario, const std::vector<std::strin
       ASSERT_GT(det, 0) << i;
       // h = det(H)^(-1/3): dimensionless, so whatever units the snapshot writes.
       EXPECT_NEAR(h.values[i] * std::cbrt(det), 1.0, 1e-9) << i;
+      const double* e = E.values.data() + 6 * i;
+      Eigen::Matrix3d Einv;
+      Einv << e[0], e[1], e[2], e[1], e[3], e[4], e[2], e[4], e[5];
+      EXPECT_LT((M * Einv - Eigen::Matrix3d::Identity()).norm(), 1e-9) << i;
+      const Eigen::Vector3d l = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(M).eigenvalues();
+      EXPECT_NEAR(a_min.values[i] * l[2], 1.0, 1e-9) << i;
+      EXPECT_NEAR(a_max.values[i] * l[0], 1.0, 1e-9) << i;
+      EXPECT_LE(a_min.values[i], h.values[i] * (1 + 1e-12)) << i;
+      EXPECT_GE(a_max.values[i], h.values[i] * (1 - 1e-12)) << i;
     }
   }();
   return out;

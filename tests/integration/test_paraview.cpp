@@ -57,3 +57,46 @@ print("arrays", " ".join(sorted(r.PointData.keys())))
   EXPECT_NE(one.out.find("points " + count + "\n"), std::string::npos) << one.out;
   EXPECT_NE(one.out.find("Velocities"), std::string::npos) << one.out;
 }
+
+TEST(ParaView, TensorGlyphsDrawTheAsphKernels) {
+  // hydro.asph writes H^-1 (SmoothingEllipsoids, Tensor6 in the XDMF): ParaView reads it as a
+  // 3x3 tensor, and its Tensor Glyph filter with Scale Factor 2 x support (a unit-diameter
+  // sphere scaled by the eigenvalues) draws each kernel's support ellipsoid (docs/asph.md). The
+  // glyphs then reach past the particles by at most support x the longest axis.
+  if (run_command("command -v pvpython").exit_code != 0) GTEST_SKIP() << "pvpython (ParaView) is not installed";
+  const fs::path dir = scratch_dir();
+  const fs::path out = dir / "asph";
+  const auto run = run_cli({"run", source_path("scenarios/quickstart.yaml").string(), "--out", out.string(), "--quiet",
+                            "--threads", "1", "--set", "physics.hydro.solver=asph", "--set",
+                            "bodies.target.nodes_across=8", "--set", "run.max_steps=2"});
+  ASSERT_EQ(run.exit_code, 0) << show(run);
+  const fs::path script = dir / "glyphs.py";
+  std::ofstream(script) << R"(import sys
+from paraview.simple import XDMFReader, TensorGlyph
+r = XDMFReader(FileNames=[sys.argv[1]])
+r.UpdatePipeline()
+for name in ("SmoothingEllipsoids", "SmoothingTensors", "SmoothingShortestAxes", "SmoothingLongestAxes"):
+    print(name, r.PointData[name].GetNumberOfComponents())
+longest = r.PointData["SmoothingLongestAxes"].GetRange()[1]
+g = TensorGlyph(Input=r, GlyphType="Sphere", ScaleFactor=4.0)  # the cubic spline: support 2 h
+g.Tensors = ["POINTS", "SmoothingEllipsoids"]
+g.UpdatePipeline()
+p, q = r.GetDataInformation().GetBounds(), g.GetDataInformation().GetBounds()
+print("points", r.GetDataInformation().GetNumberOfPoints(), "glyph_points", g.GetDataInformation().GetNumberOfPoints())
+print("reach", max(max(p[2 * k] - q[2 * k], q[2 * k + 1] - p[2 * k + 1]) for k in range(3)) / (2 * longest))
+)";
+  const auto r = run_command("pvpython " + shell_quote(script.string()) + " " +
+                             shell_quote((out / "snapshot_0000.xmf").string()) + " 2>&1");
+  ASSERT_EQ(r.exit_code, 0) << show(r);
+  EXPECT_NE(r.out.find("SmoothingEllipsoids 9\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("SmoothingTensors 9\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("SmoothingShortestAxes 1\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("SmoothingLongestAxes 1\n"), std::string::npos) << r.out;
+  const auto at = r.out.find("reach ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const double reach = std::stod(r.out.substr(at + 6));
+  // The outermost kernels reach out by support x their axis along the bounding box's normal:
+  // more than half the longest axis's reach, not more than all of it (plus the sphere's facets).
+  EXPECT_GT(reach, 0.5) << r.out;
+  EXPECT_LT(reach, 1.01) << r.out;
+}

@@ -204,3 +204,80 @@ TEST(RunFolder, ASweepPassesASignalOnToItsRunsAndTabulatesWhatFinished) {
   EXPECT_NE(table.find("interrupted: interrupted by SIGTERM"), std::string::npos) << table;
   EXPECT_NE(table.find("not run: the sweep was interrupted by SIGTERM"), std::string::npos) << table;
 }
+
+TEST(RunFolder, ASweepResumedContinuesItsInterruptedRunAndReadsItsFinishedOnes) {
+  // `ejecta sweep --resume` (sweep_runs.hpp): a sweep stopped by a signal is run again with the
+  // same options; the interrupted run continues from the checkpoint its signal wrote and ends
+  // with the bytes of a run that never stopped, the one not yet run runs, and a third pass
+  // runs nothing and tabulates the same values.
+  const fs::path out = scratch_dir() / "sweep";
+  const std::vector<std::string> sweep{"sweep", source_path("scenarios/verification/cold_collapse.yaml").string(),
+                                       "--vary", "bodies.sphere.nodes_across=8,9", "--jobs", "1", "--threads", "1",
+                                       "--no-plot", "--quiet", "--out", out.string(), "--set",
+                                       "timestep.dt_max=0.01 s", "--set", "run.max_steps=10000", "--resume"};
+  const pid_t pid = spawn_cli(sweep);
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(wait_for(pid, [&] { return running(out / "run_00"); })) << "the first run did not get going";
+  ::kill(pid, SIGTERM);
+  const int status = wait_exit(pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  ASSERT_EQ(manifest(out / "run_00")["status"], "interrupted");
+  const int stopped = manifest(out / "run_00")["steps"];
+  ASSERT_LT(stopped, 10000) << "the signal came after the run's end";
+  EXPECT_NE(read_text(out / "sweep.md").find("the same sweep with --resume continues it"), std::string::npos);
+
+  const CommandResult second = run_cli(sweep);
+  ASSERT_EQ(second.exit_code, 0) << show(second);
+  const auto table = nlohmann::json::parse(read_text(out / "sweep.json"));
+  ASSERT_EQ(table["runs"].size(), 2u);
+  EXPECT_NE(table["runs"][0]["status"].get<std::string>().find("continued from a checkpoint: 2 pieces"),
+            std::string::npos) << table["runs"][0]["status"];
+  EXPECT_EQ(table["runs"][1]["status"], "ok");
+  EXPECT_EQ(manifest(out / "run_00")["steps"], 10000);
+  const auto pieces = nlohmann::json::parse(read_text(out / "run_00.pieces.json"));
+  ASSERT_EQ(pieces["pieces"].size(), 2u);
+  EXPECT_EQ(pieces["pieces"][0]["exit_code"], 128 + SIGTERM);
+  EXPECT_NEAR(table["runs"][0]["cpu_s"].get<double>(),
+              pieces["pieces"][0]["cpu_s"].get<double>() + pieces["pieces"][1]["cpu_s"].get<double>(), 1e-9)
+      << "a continued run's cost is the sum of its pieces";
+
+  // The continued run ends where one that never stopped ends, to the byte.
+  const fs::path whole = out.parent_path() / "whole";
+  const CommandResult straight = run_cli(
+      {"run", source_path("scenarios/verification/cold_collapse.yaml").string(), "--quiet", "--threads", "1", "--out",
+       whole.string(), "--set", "bodies.sphere.nodes_across=8", "--set", "timestep.dt_max=0.01 s", "--set",
+       "run.max_steps=10000", "--set", "analysis.bound-mass.at=end"});  // the sweep adds the pass it tabulates
+  ASSERT_EQ(straight.exit_code, 0) << show(straight);
+  const auto last = [](const fs::path& d) {
+    std::vector<fs::path> s;
+    for (const auto& e : fs::directory_iterator(d))
+      if (e.path().filename().string().starts_with("snapshot_") && e.path().extension() == ".h5") s.push_back(e.path());
+    std::sort(s.begin(), s.end());
+    return s.back();
+  };
+  EXPECT_EQ(last(out / "run_00").filename(), last(whole).filename());
+  EXPECT_TRUE(particle_datasets(last(out / "run_00")) == particle_datasets(last(whole)))
+      << "the continued run's last snapshot differs from the uninterrupted run's";
+
+  // Everything finished: a third pass reads both runs and starts none.
+  const auto log_time = fs::last_write_time(out / "run_01" / "run.log");
+  const CommandResult third = run_cli(sweep);
+  ASSERT_EQ(third.exit_code, 0) << show(third);
+  const auto again = nlohmann::json::parse(read_text(out / "sweep.json"));
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_NE(again["runs"][k]["status"].get<std::string>().find("finished by an earlier sweep"), std::string::npos)
+        << again["runs"][k]["status"];
+    EXPECT_EQ(again["runs"][k]["bound_fraction"], table["runs"][k]["bound_fraction"]);
+    EXPECT_EQ(again["runs"][k]["cpu_s"], table["runs"][k]["cpu_s"]);
+  }
+  EXPECT_EQ(fs::last_write_time(out / "run_01" / "run.log"), log_time) << "a finished run was run again";
+
+  // Other settings are another run: it starts afresh.
+  std::vector<std::string> other = sweep;
+  other[other.size() - 2] = "run.max_steps=2000";  // and no checkpoint
+  const CommandResult fourth = run_cli(other);
+  ASSERT_EQ(fourth.exit_code, 0) << show(fourth);
+  EXPECT_EQ(manifest(out / "run_00")["steps"], 2000);
+  EXPECT_EQ(nlohmann::json::parse(read_text(out / "sweep.json"))["runs"][0]["status"], "ok");
+}

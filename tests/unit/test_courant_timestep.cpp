@@ -88,6 +88,27 @@ TEST(CourantTimestep, TakesTheMinimumOverParticles) {
   EXPECT_DOUBLE_EQ(c.last_crossing_time(), 2.5);
 }
 
+TEST(CourantTimestep, AnAnisotropicKernelVotesWithItsShortestAxis) {
+  // hydro.asph declares shortest_smoothing_axis: a signal crosses an ellipsoidal kernel fastest
+  // along its short axis, so the step is C min_i a_i / v_sig,i, not the volume-equivalent h's.
+  CourantCriterion c(resolved({{"factor", 0.5}}));
+  sdk::ParticleStore store;
+  store.declare(sdk::field::shortest_smoothing_axis);
+  fill(store, c, {100.0, 50.0}, {10.0, 10.0});  // h / v_sig = 10, 5
+  store.real("shortest_smoothing_axis")[0] = 25.0;  // axis / v_sig = 2.5: now the first limits
+  store.real("shortest_smoothing_axis")[1] = 50.0;
+  c.setup(store, sdk::SceneInfo{});
+  EXPECT_DOUBLE_EQ(c.vote(store, sdk::TimestepContext{}), 0.5 * 2.5);
+  std::vector<double> dt(2, kInf);
+  c.vote_each(store, sdk::TimestepContext{}, {}, dt);
+  EXPECT_DOUBLE_EQ(dt[0], 0.5 * 2.5);
+  EXPECT_DOUBLE_EQ(dt[1], 0.5 * 5.0);
+  store.real("shortest_smoothing_axis")[1] = kNaN;
+  const std::string e = vote_error(c, store);
+  EXPECT_NE(e.find("particle 1"), std::string::npos) << e;
+  EXPECT_NE(e.find("shortest kernel axis nan m"), std::string::npos) << e;
+}
+
 TEST(CourantTimestep, MinimumOverManyParticlesMatchesASerialLoop) {
   // Enough particles for every thread of the reduction to get a share.
   CourantCriterion c(resolved());

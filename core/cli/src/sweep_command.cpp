@@ -119,7 +119,7 @@ struct Args {
   std::vector<std::string> varies, references, sets;
   double threshold = 0.5;
   int threads = -1, jobs = 1;
-  bool no_plot = false, quiet = false, json = false;
+  bool no_plot = false, quiet = false, json = false, resume = false;
 };
 
 // The command line as typed, with the program named `ejecta` (no machine-specific path).
@@ -140,6 +140,7 @@ std::string command_line_text(const Args& a) {
   if (a.no_plot) line += " --no-plot";
   if (a.quiet) line += " --quiet";
   if (a.json) line += " --json";
+  if (a.resume) line += " --resume";
   return line;
 }
 
@@ -556,6 +557,7 @@ int run_sweep(const Args& a) {
       order.push_back(k);
     }
     r.argv = run_argv(a, var.overrides, r.dir, threads);
+    r.record = out_dir / (r.name + ".pieces.json");
   }
   if (reference_point) s.reference_run = &s.runs[*reference_point];
   if (extra_reference) s.reference_run = &s.runs[n];
@@ -580,7 +582,7 @@ int run_sweep(const Args& a) {
     if (std::isfinite(r.cpu_s)) what += ", CPU " + seconds_text(r.cpu_s);
     what += ")";
     bar.line(head + what);
-  });
+  }, a.resume);
 
   // 5. Errors, costs and the Pareto front.
   const Run* ref = s.reference_run;
@@ -706,6 +708,10 @@ Subcommand add_sweep_command(CLI::App& app) {
   cmd->add_flag("--no-plot", args->no_plot, "Do not draw sweep.png and pareto.png");
   cmd->add_flag("--quiet", args->quiet, "No progress bar or lines");
   cmd->add_flag("--json", args->json, "Print sweep.json at the end");
+  cmd->add_flag("--resume", args->resume,
+                "Continue an earlier sweep into the same --out: a run that finished with the same settings is read, "
+                "not run again; an interrupted one (a signal, or the sweep killed) continues from the last checkpoint "
+                "in its folder (run.checkpoint_every, or the one a signal writes); its cost adds up the pieces");
   return {cmd, [args]() -> int { return run_sweep(*args); }};
 }
 

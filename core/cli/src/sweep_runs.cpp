@@ -19,11 +19,13 @@
 
 #include "commands.hpp"
 #include "ejecta/core/interrupt.hpp"
+#include "ejecta/core/io/atomic_file.hpp"
 #include "ejecta/tools/process.hpp"
 #include "ejecta/core/suggest.hpp"
 #include "ejecta/tools/verification/checks.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/format.hpp"
+#include "ejecta/sdk/log.hpp"
 
 
 namespace ejecta::cli::sweep {
@@ -183,8 +185,8 @@ void read_outcome(Run& r, const OutcomeOptions& o) {
         m && m->is_object() && m->value("status", std::string()) == "interrupted") {
       // Ended cleanly on a signal (interrupt.hpp): its last checkpoint continues it.
       const std::string why = m->contains("end") ? (*m)["end"].value("reason", std::string()) : std::string();
-      r.status = "interrupted" + (why.empty() ? std::string() : ": " + why) + " (its checkpoint in " + r.dir.string() +
-                 " continues it with --restart)";
+      r.status = "interrupted" + (why.empty() ? std::string() : ": " + why) + " (the same sweep with --resume " +
+                 "continues it from its checkpoint in " + r.dir.string() + ")";
       return;
     }
     const std::string why = failure_reason(r.log);
@@ -213,6 +215,12 @@ void read_outcome(Run& r, const OutcomeOptions& o) {
   }
   r.ok = true;
   r.status = r.verify_status.empty() ? "ok" : "ok; " + r.verify_status;
+  // --resume: where the result came from, and a cost that is incomplete.
+  if (r.reused) r.status += " (finished by an earlier sweep)";
+  else if (r.continued) r.status += " (continued from a checkpoint: " + std::to_string(r.piece_costs.size()) + " pieces)";
+  if (r.unmeasured_pieces > 0)
+    r.status += "; the cost of " + std::to_string(r.unmeasured_pieces) +
+                " piece(s) whose sweep was killed is not in the times";
 }
 
 // ---- the progress bar -----------------------------------------------------------------------
@@ -278,11 +286,95 @@ void clear_earlier_results(const fs::path& dir, const std::vector<fs::path>& sta
   for (const auto& f : outputs) fs::remove(f, ec);
 }
 
+// What makes a run this run, for --resume: its argv without the binary, the thread count and
+// the console options (a run may continue with other threads).
+json run_key(const std::vector<std::string>& argv) {
+  json key = json::array();
+  for (std::size_t i = 1; i < argv.size(); ++i) {
+    if (argv[i] == "--threads") {
+      ++i;
+      continue;
+    }
+    if (argv[i] != "--quiet" && argv[i] != "--overwrite") key.push_back(argv[i]);
+  }
+  return key;
+}
+
+// The last checkpoint in a run's folder (checkpoint_NNNNNNNN.h5: the names sort by step).
+std::optional<fs::path> last_checkpoint(const fs::path& dir) {
+  std::optional<fs::path> last;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("checkpoint_", 0) == 0 && e.path().extension() == ".h5" && e.is_regular_file(ec) &&
+        (!last || name > last->filename().string()))
+      last = e.path();
+  }
+  return last;
+}
+
+// The record of a run's pieces: written when a piece starts ("open") and when it ends, so that a
+// sweep killed while the piece ran leaves the settings the folder holds.
+void write_record(const Run& r, bool open) {
+  json j;
+  j["key"] = run_key(r.argv);
+  j["pieces"] = r.piece_costs;
+  j["unmeasured_pieces"] = r.unmeasured_pieces + (open ? 1 : 0);
+  j["open"] = open;
+  io::write_text_atomic(r.record, j.dump(1) + "\n");
+}
+
+enum class Resume { fresh, reuse, restart };
+
+// --resume: what an earlier sweep left for run r. Sets r's earlier pieces and, for a restart,
+// `checkpoint`.
+Resume plan_resume(Run& r, fs::path& checkpoint) {
+  r.piece_costs = json::array();
+  r.unmeasured_pieces = 0;
+  const auto record = read_json(r.record);
+  if (!record || !record->is_object() || record->value("key", json()) != run_key(r.argv) ||
+      !(*record)["pieces"].is_array())
+    return Resume::fresh;
+  const json pieces = (*record)["pieces"];
+  const int unmeasured = record->value("unmeasured_pieces", 0);
+  const bool open = record->value("open", false);
+  const auto manifest = read_json(r.dir / "manifest.json");
+  const std::string status =
+      manifest && manifest->is_object() ? manifest->value("status", std::string()) : std::string();
+  const bool last_ok = !pieces.empty() && pieces.back().value("exit_code", -1) == 0;
+  if (status == "finished" && last_ok && !open) {
+    r.piece_costs = pieces;
+    r.unmeasured_pieces = unmeasured;
+    return Resume::reuse;
+  }
+  if (status == "finished" || status == "failed") return Resume::fresh;  // ended, not to be continued
+  if (const auto c = last_checkpoint(r.dir)) {
+    checkpoint = *c;
+    r.piece_costs = pieces;
+    r.unmeasured_pieces = unmeasured;
+    return Resume::restart;
+  }
+  return Resume::fresh;
+}
+
+// The run's cost so far: its earlier pieces (wall and CPU time add up, memory is the largest).
+void add_earlier_pieces(Run& r) {
+  double wall = 0, cpu = 0, rss = 0;
+  for (const auto& p : r.piece_costs) {
+    wall += p.value("wall_s", 0.0);
+    cpu += p.value("cpu_s", 0.0);
+    rss = std::max(rss, p.value("max_rss_mib", 0.0));
+  }
+  r.wall_s = (std::isfinite(r.wall_s) ? r.wall_s : 0.0) + wall;
+  r.cpu_s = (std::isfinite(r.cpu_s) ? r.cpu_s : 0.0) + cpu;
+  r.max_rss_mib = std::max(std::isfinite(r.max_rss_mib) ? r.max_rss_mib : 0.0, rss);
+}
+
 }  // namespace
 
 void run_all(std::vector<Run>& runs, const std::vector<std::size_t>& order, int jobs,
              const std::vector<fs::path>& stale, ProgressBar& bar,
-             const std::function<void(Run&, std::size_t)>& finished) {
+             const std::function<void(Run&, std::size_t)>& finished, bool resume) {
   const fs::path exe = self_exe();
   struct Running {
     pid_t pid;
@@ -306,9 +398,31 @@ void run_all(std::vector<Run>& runs, const std::vector<std::size_t>& order, int 
     }
     while (static_cast<int>(running.size()) < jobs && next < order.size()) {
       Run& r = runs[order[next]];
-      clear_earlier_results(r.dir, stale);
+      fs::path checkpoint;
+      const Resume plan = resume ? plan_resume(r, checkpoint) : Resume::fresh;
+      if (plan == Resume::reuse) {
+        // Finished by an earlier sweep with these settings: read, not run.
+        r.reused = true;
+        r.exit_code = 0;
+        add_earlier_pieces(r);
+        finished(r, ++done);
+        ++next;
+        continue;
+      }
+      std::vector<std::string> argv = r.argv;
+      if (plan == Resume::restart) {
+        // Continue from the checkpoint: the folder's snapshots and diagnostics are the run's own.
+        r.continued = true;
+        std::replace(argv.begin(), argv.end(), std::string("--overwrite"), std::string("--restart"));
+        argv.insert(std::find(argv.begin(), argv.end(), std::string("--restart")) + 1, checkpoint.string());
+      } else {
+        r.piece_costs = json::array();
+        r.unmeasured_pieces = 0;
+        clear_earlier_results(r.dir, stale);
+      }
       try {
-        running.push_back({spawn_run(exe, r.argv, r.log), order[next], Clock::now()});
+        if (!r.record.empty()) write_record(r, /*open=*/true);
+        running.push_back({spawn_run(exe, argv, r.log), order[next], Clock::now()});
       } catch (const sdk::RuntimeError& e) {
         r.status = std::string("failed: ") + e.what();
         finished(r, ++done);
@@ -339,6 +453,19 @@ void run_all(std::vector<Run>& runs, const std::vector<std::size_t>& order, int 
     r.max_rss_mib = double(usage.ru_maxrss) / 1024.0;  // Linux: KiB
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     running.erase(it);
+    if (!r.record.empty()) {
+      const json piece_cost{{"wall_s", r.wall_s}, {"cpu_s", r.cpu_s}, {"max_rss_mib", r.max_rss_mib},
+                            {"exit_code", r.exit_code}};
+      json earlier = r.piece_costs;
+      add_earlier_pieces(r);
+      earlier.push_back(piece_cost);
+      r.piece_costs = std::move(earlier);
+      try {
+        write_record(r, /*open=*/false);
+      } catch (const sdk::RuntimeError& e) {
+        sdk::log::warn(std::string("sweep: ") + e.what());
+      }
+    }
     finished(r, ++done);
     bar.draw(done, running.size());
   }

@@ -48,6 +48,12 @@ struct Run {
   bool extra = false;              // the reference run when it is no grid point
   fs::path dir, log;
   std::vector<std::string> argv;   // argv[0] is this binary
+  // --resume: the record of this run's pieces beside its log (run_NN.pieces.json), the pieces
+  // an earlier sweep measured, and whether this sweep only read the run or continued it.
+  fs::path record;
+  json piece_costs = json::array();  // {wall_s, cpu_s, max_rss_mib, exit_code} of each earlier piece
+  int unmeasured_pieces = 0;
+  bool reused = false, continued = false;
   std::string status = "not run";
   bool ok = false;
   int exit_code = -1;
@@ -112,9 +118,17 @@ class ProgressBar {
 // run starts, the files `stale` (relative to its folder) and every snapshot and checkpoint in
 // it are removed, so that an earlier sweep's results in the same folder cannot pass for this
 // run's.
+//
+// With `resume`, each run is first matched with what an earlier sweep left in its folder, by its
+// record (run_NN.pieces.json: the run's settings, its argv without the binary, --threads and
+// --quiet, and each piece's wall and CPU time and memory). A run that finished with the same
+// settings is not run again: its outcome is read and its cost is that of its pieces. One that
+// was interrupted (a signal, or the sweep killed) continues from the last checkpoint in its
+// folder (`--restart`), and its cost adds up the pieces; a piece whose sweep was killed before it
+// ended is counted in `unmeasured_pieces`. Anything else starts afresh.
 void run_all(std::vector<Run>& runs, const std::vector<std::size_t>& order, int jobs,
              const std::vector<fs::path>& stale, ProgressBar& bar,
-             const std::function<void(Run&, std::size_t)>& finished);
+             const std::function<void(Run&, std::size_t)>& finished, bool resume = false);
 
 // The binary this process runs, so that each run is exactly this build.
 fs::path self_exe();

@@ -86,6 +86,11 @@ inline const Field<double> pressure{"pressure", dim::pressure, "Pressures", "Pre
 inline const Field<double> sound_speed{"sound_speed", dim::speed, "SoundSpeeds", "Sound speed"};
 inline const Field<double> smoothing_length{"smoothing_length", dim::length, "SmoothingLengths",
                                             "SPH smoothing length h"};
+// An anisotropic kernel's shortest axis, 1 / lambda_max(H) (hydro.asph declares it): the Courant
+// step is taken over it where it exists, since a signal crosses the kernel fastest along it.
+inline const Field<double> shortest_smoothing_axis{
+    "shortest_smoothing_axis", dim::length, "SmoothingShortestAxes",
+    "Shortest axis 1/lambda_max(H) of an anisotropic kernel; the Courant step uses it in place of h"};
 // Rates and auxiliary hydro fields. Rates are not written to snapshots (checkpoints hold every
 // field, so a restart continues bit for bit).
 inline const Field<double> density_rate{"density_rate", dim::density / dim::time, "",
