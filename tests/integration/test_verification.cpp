@@ -16,30 +16,6 @@
 namespace fs = std::filesystem;
 using namespace ejecta::test;
 
-namespace {
-
-// Runs a verification scenario with --set overrides, then its checker; returns the checker's JSON.
-nlohmann::json run_and_verify(const std::string& scenario, const std::string& problem,
-                              const std::vector<std::string>& sets, int expected_exit = 0) {  // -1: either
-  const fs::path out = scratch_dir() / problem;
-  std::vector<std::string> args{"run", source_path("scenarios/verification/" + scenario).string(), "--out", out.string()};
-  for (const auto& s : sets) args.insert(args.end(), {"--set", s});
-  const CommandResult run = run_cli(args);
-  EXPECT_EQ(run.exit_code, 0) << run.err;
-  return verify_json(problem, out, expected_exit);
-}
-
-
-// Sod at n particles per unit length on the left; the cross-section scales with the spacing
-// (16 left spacings) so that the kernels always fit the periodic box.
-std::vector<std::string> sod_at(int n) {
-  const double w = 16.0 / n;
-  auto vec = [](double a, double b) { return "[" + std::to_string(a) + "," + std::to_string(b) + "," + std::to_string(b) + "]"; };
-  return {"bodies.left.nodes_across=" + std::to_string(n), "bodies.right.nodes_across=" + std::to_string(n / 2),
-          "bodies.left.size=" + vec(1, w), "bodies.right.size=" + vec(1, w), "domain.lower=" + vec(-1, -w / 2),
-          "domain.upper=" + vec(1, w / 2)};
-}
-
 TEST(Verification, SodDensityErrorFallsWithResolution) {
   // Short form: 16 and 32 particles per unit length (the full problem uses 100). The L1 error
   // must fall, at an observed order above 0.5 (SPH with artificial viscosity converges at
@@ -115,5 +91,3 @@ TEST(VerificationLong, SedovAt32Cubed) {
   EXPECT_LT(metric(j, "shock_radius_rel_error"), 0.03);
   EXPECT_LT(metric(j, "energy_drift"), 5e-4);
 }
-
-}  // namespace

@@ -172,6 +172,32 @@ TEST(VerifyChecks, SodFailsOnAPerturbedDensity) {
   EXPECT_TRUE(check("sod", dir, {{"density_l1", 0.03}}).passed());
   // A narrower window compares fewer particles.
   EXPECT_EQ(metric(check("sod", dir, {{"half_width", 0.25}}), "particles_compared").value, 500.0);
+  // Each side of the contact has the same mean error.
+  EXPECT_NEAR(metric(r, "density_l1_left_of_contact").value, 0.02, 1e-12);
+  EXPECT_NEAR(metric(r, "density_l1_right_of_contact").value, 0.02, 1e-12);
+}
+
+TEST(VerifyChecks, SodSplitsTheDensityErrorAtTheContact) {
+  // Perturb only the particles right of the contact (x > u* t): the left side's error is 0.
+  Checker check;
+  const fs::path dir = sod_run(0.0);
+  const verification::ExactRiemann exact({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4);
+  std::vector<Particle> ps;
+  for (int i = 0; i < 2000; ++i) {
+    Particle q;
+    q.x = -1.0 + (i + 0.5) * 0.001;
+    q.id = i;
+    const verification::GasState w = exact.sample(q.x / 0.2);
+    q.rho = w.rho + (q.x > exact.star_velocity() * 0.2 ? 0.04 : 0.0);
+    q.p = w.p;
+    q.vx = w.u;
+    ps.push_back(q);
+  }
+  write_particles(dir, 1, 0.2, ps);
+  const auto r = check("sod", dir);
+  EXPECT_LT(metric(r, "density_l1_left_of_contact").value, 1e-12);
+  EXPECT_NEAR(metric(r, "density_l1_right_of_contact").value, 0.04, 1e-12);
+  EXPECT_TRUE(metric(r, "density_l1_right_of_contact").informational());
 }
 
 TEST(VerifyChecks, BadInputNamesThePath) {

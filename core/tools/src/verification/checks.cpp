@@ -29,6 +29,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // ---------------------------------------------------------------------------------------------
 // Settings
@@ -231,15 +232,28 @@ CheckResult sod(const fs::path& dir, PluginLoader& loader, const Settings& s) {
   require_dataset(snap, snap.velocity[0], "Velocities");
   const double half_width = s["half_width"];
   double l1_rho = 0.0, l1_p = 0.0, l1_u = 0.0;
-  std::size_t n = 0;
+  // The density error on each side of the contact (xi = u*): the left wave's side (for Sod the
+  // rarefaction and the left plateau, where the gas expands) and the right wave's (the right
+  // plateau and the shock). Schemes differ between the two: an ASPH kernel stretches with
+  // nodes pulled apart along x and shrinks with nodes pushed together (docs/asph.md).
+  double l1_left = 0.0, l1_right = 0.0;
+  std::size_t n = 0, n_left = 0;
   for (std::size_t i = 0; i < snap.size(); ++i) {
     const double dx = separation(run, snap, i, 0, x0);
     if (!(std::abs(dx) < half_width)) continue;
-    const GasState w = exact.sample(dx / snap.time);
-    l1_rho += std::abs(snap.density[i] - w.rho);
+    const double xi = dx / snap.time;
+    const GasState w = exact.sample(xi);
+    const double e = std::abs(snap.density[i] - w.rho);
+    l1_rho += e;
     l1_p += std::abs(snap.pressure[i] - w.p);
     l1_u += std::abs(snap.velocity[0][i] - w.u);
     ++n;
+    if (xi < exact.star_velocity()) {
+      l1_left += e;
+      ++n_left;
+    } else {
+      l1_right += e;
+    }
   }
   if (n == 0)
     bad(s, "no particle of '" + snap.path.string() + "' lies within half_width = " + format_real(half_width) +
@@ -248,6 +262,8 @@ CheckResult sod(const fs::path& dir, PluginLoader& loader, const Settings& s) {
   r.metrics.push_back(thresholded(s, "density_l1", l1_rho / n));
   r.metrics.push_back(thresholded(s, "pressure_l1", l1_p / n));
   r.metrics.push_back(thresholded(s, "velocity_l1", l1_u / n));
+  r.metrics.push_back(info("density_l1_left_of_contact", n_left ? l1_left / double(n_left) : kNaN));
+  r.metrics.push_back(info("density_l1_right_of_contact", n > n_left ? l1_right / double(n - n_left) : kNaN));
   r.metrics.push_back(info("particles_compared", static_cast<double>(n)));
   return r;
 }
