@@ -123,6 +123,13 @@ TEST(Asph, SedovRunsWithTensorSmoothing) {
                 {"physics.hydro.solver=asph", "bodies.gas.nodes_across=16", "physics.hydro.nodes_per_h=1.2"}, 6);
 }
 
+TEST(Asph, SeedDisruptionRunsWithTensorSmoothing) {
+  // The seed's own case (its settling run too, shortened): the full sweeps are in
+  // docs/tradeoffs.md, section 4.
+  run_with_asph("scenarios/seed-disruption.yaml",
+                {"physics.hydro.solver=asph", "bodies.target.nodes_across=8", "bodies.target.relax=0.05"}, 6);
+}
+
 TEST(Asph, QuickstartRunsWithIndividualTimesteps) {
   // computes_subsets(): sub-steps compute the active particles only.
   const fs::path out = run_with_asph("scenarios/quickstart.yaml",

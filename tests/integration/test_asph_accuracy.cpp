@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -79,4 +81,25 @@ TEST(AsphAccuracy, SedovShockRadiusAndDensityAtSixteenCubed) {
   EXPECT_LT(metric(asph, "shock_radius_rel_error"), 0.015);
   EXPECT_LT(metric(asph, "density_l1"), 1.3 * metric(sph, "density_l1"));
   EXPECT_LT(metric(asph, "energy_drift"), 5e-4);
+}
+
+TEST(AsphAccuracy, CollidingSlabsConserveLinearMomentumToRoundOff) {
+  // Verification.PureHydroConservesMomentumToRoundOff with asph: the two basalt slabs collide
+  // off axis in open space. The pair forces lie along the mean kernel gradient, antisymmetric
+  // in i and j, so linear momentum stays at round-off (< 1e-12 of sum m |v|) for any H. They
+  // are not along r_ij for an anisotropic kernel, so angular momentum is not exact: measured
+  // 1.6e-4 of sum m |x| |v| through the collision (sph: round-off), bounded at 1e-3, which
+  // a one-sided force (of the order of the impulse itself) would exceed.
+  const std::filesystem::path out = scratch_dir() / "off_axis";
+  const CommandResult run = run_cli({"run", source_path("scenarios/verification/tillotson_shock.yaml").string(),
+                                     "--out", out.string(), "--threads", "1", "--set", "physics.hydro.solver=asph",
+                                     "--set", "domain.periodic=none", "--set",
+                                     "bodies.left.position=[-0.25 m, 0.02 m, 0.01 m]", "--set", "run.end_time=3e-5 s"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const CommandResult check = run_cli({"verify", "momentum", out.string(), "--json"});
+  const auto j = nlohmann::json::parse(check.out.substr(check.out.find('{')));
+  std::printf("colliding slabs, asph: linear momentum drift %.3g, angular %.3g\n", metric(j, "linear_momentum_drift"),
+              metric(j, "angular_momentum_drift"));
+  EXPECT_LT(metric(j, "linear_momentum_drift"), 1e-12);
+  EXPECT_LT(metric(j, "angular_momentum_drift"), 1e-3);
 }

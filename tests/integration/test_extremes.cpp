@@ -759,3 +759,46 @@ output: {snapshot_every: 1e10 s}
   const auto s = verification::read_snapshot(dir / "out" / "snapshot_0000.h5");
   EXPECT_EQ(s.velocity[0].at(0), 1e300);
 }
+
+// ---------------------------------------------------------------------------------------------
+// The same extremes with tensor smoothing (hydro.asph, issue 21).
+
+TEST(Extremes, EveryHydroExtremeRunsWithAsphFiniteAndConservingAsSphDoes) {
+  // Each hydro scenario above, run with sph and with --set physics.hydro.solver=asph: the asph
+  // run must finish with every field finite (the tensors too: SmoothingLengths = det(H)^(-1/3)
+  // > 0) and drift in energy and momentum no more than `factor` times the sph run does, or
+  // below round-off. Energy against |K0| + |U0| + |W0|, momentum against the larger sum m |v|
+  // of the first and last snapshots (scenes that start at rest have none at t = 0).
+  // ASPH's pair forces are antisymmetric, so its momentum drift is the tree's, as sph's. Its
+  // energy drift is larger where H jumps to the ideal H at each step's end (no Hamiltonian has
+  // that term). Measured, asph / sph: 0.15 (courant-1e-3) to 1.6 on most, 2.8 on the vacuum
+  // expansion, 3.9 on the grazing pass, 11 on the two-particle bounce (its one neighbour makes
+  // the moment singular). `factor` 20 holds those and catches a term lost.
+  const char* cases[] = {"courant-1",        "courant-1e-3",  "eos-compressed-20rho0", "eos-vacuum-expansion",
+                         "escape-1000-radii", "grazing-80deg", "hot-1000-ucv",          "impact-100kms",
+                         "impact-50kms",      "octree-theta-1.5", "single-particle",    "touching-at-rest",
+                         "two-particles"};
+  constexpr double factor = 20.0;
+  const fs::path base = scratch_dir();
+  struct Drift {
+    double energy, momentum;
+  };
+  auto measure = [&](const char* name, const std::string& solver) -> Drift {
+    const auto r = run_extreme(name, {"physics.hydro.solver=" + solver}, base / (std::string(name) + "-" + solver));
+    expect_finished(r);
+    const auto snaps = checked_snapshots(r.out);
+    if (snaps.empty()) return {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+    const Drifts d = drifts_of(r.out);
+    const double e_scale = std::abs(d.e_kin0) + std::abs(d.e_int0) + std::abs(d.e_pot0);
+    const double p_scale = std::max(momentum_scale(snaps.front()), momentum_scale(snaps.back()));
+    return {e_scale > 0 ? d.energy / e_scale : d.energy, p_scale > 0 ? d.momentum / p_scale : d.momentum};
+  };
+  for (const char* name : cases) {
+    SCOPED_TRACE(name);
+    const Drift s = measure(name, "sph"), a = measure(name, "asph");
+    std::printf("%-22s energy drift sph %.2e asph %.2e (x%.2g), momentum drift sph %.2e asph %.2e\n", name, s.energy,
+                a.energy, s.energy > 0 ? a.energy / s.energy : 0.0, s.momentum, a.momentum);
+    EXPECT_LE(a.energy, std::max(factor * s.energy, 1e-12));
+    EXPECT_LE(a.momentum, std::max(factor * s.momentum, 1e-12));
+  }
+}
