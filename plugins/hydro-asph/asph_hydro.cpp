@@ -91,8 +91,8 @@ Vec limit(Mat& H, double lo, double hi, double ratio, Mat* inverse = nullptr) {
   for (int k = 0; k < 3; ++k) c[k] = std::min(c[k], cap);
   if (c != l) {
     // A limit bites (rare): rebuild from the iterative solver's eigenvectors. The closed form's
-    // lose orthogonality where eigenvalues nearly coincide (1e-5 of H seen on a nearly isotropic
-    // kernel), the common case here.
+    // lose orthogonality where eigenvalues nearly coincide, the common case here (1e-8 in
+    // bench_asph; an inverse built from them was 2e-5 off on a Sedov lattice).
     Solver accurate(H);
     const Vec la = accurate.eigenvalues();
     for (int k = 0; k < 3; ++k) c[k] = std::clamp(la[k], lo, hi);
