@@ -364,6 +364,61 @@ TEST(AsphHydro, AnisotropicTensorTurnsWithASolidBodyRotation) {
   EXPECT_LT(worst, 0.03);
 }
 
+TEST(AsphHydro, IntegratedTensorFollowsAShearingFlow) {
+  // h_evolution: integrate; the 14^3 lattice in a simple shear v_x = gamma (y - c_y), its
+  // positions moved exactly (x = x0 + gamma t (y0 - c_y)), from an isotropic H0 = I / 1.2 to
+  // gamma t = 0.6 (Heun). The kernel's metric must be the flow's: H^2 = F^-T H0^2 F^-1 with
+  // F = I + gamma t e_x e_y^T, an ellipsoid of aspect 1.81 with its long axis 37 degrees from x, from the SPH
+  // estimate of the velocity gradient alone.
+  Rotation lattice;  // its positions, interior and centre; the motion is a shear here
+  const double gamma = 1.0, end = 0.6;
+  AsphOptions ao;
+  ao.ideal = false;
+  ao.start_iterations = 0;
+  ao.h_max = 4.0;
+  AsphHydro asph(ao);
+  sdk::ParticleStore s;
+  sdk::SceneInfo scene;
+  scene.spacing = 1.0;
+  build(s, asph, lattice.st, scene);
+  const Mat H0 = Mat::Identity() / 1.2;
+  auto place = [&](double t) {
+    auto x = s.vec3(field::position.name);
+    auto v = s.vec3(field::velocity.name);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      const Eigen::Vector3d& x0 = lattice.st.x[i];
+      const double dy = x0.y() - lattice.centre.y();
+      x.set(i, {x0.x() + gamma * t * dy, x0.y(), x0.z()});
+      v.set(i, {gamma * dy, 0.0, 0.0});
+    }
+  };
+  const int steps = 40;
+  const double dt = end / gamma / steps;
+  std::vector<Mat> H(s.size(), H0), k1(s.size());
+  for (int k = 0; k < steps; ++k) {
+    place(dt * k);
+    for (std::size_t i = 0; i < s.size(); ++i) set_tensor(s, i, H[i]);
+    asph.compute(s, {});
+    for (std::size_t i = 0; i < s.size(); ++i) k1[i] = rate(s, i), set_tensor(s, i, H[i] + dt * k1[i]);
+    place(dt * (k + 1));
+    asph.compute(s, {});
+    for (std::size_t i = 0; i < s.size(); ++i) H[i] += 0.5 * dt * (k1[i] + rate(s, i));
+  }
+  Mat F = Mat::Identity();
+  F(0, 1) = gamma * end;
+  const Mat G = F.inverse().transpose() * H0 * H0 * F.inverse();
+  double worst = 0, worst_aspect = 0;
+  for (std::size_t i : lattice.interior) {
+    worst = std::max(worst, (H[i] * H[i] - G).norm() / G.norm());
+    // H = G^(1/2): its eigenvalue ratio is the square root of G's.
+    worst_aspect = std::max(worst_aspect, std::abs(aspect(H[i]) / std::sqrt(aspect(G)) - 1.0));
+  }
+  std::printf("shearing flow, integrated H: largest interior |H^2 - F^-T H0^2 F^-1| / |.| %.4g (aspect %.3f)\n", worst,
+              std::sqrt(aspect(G)));
+  EXPECT_LT(worst, 0.03);
+  EXPECT_LT(worst_aspect, 0.03);
+}
+
 TEST(AsphHydro, PairSumsConserveMomentumAndEnergyWithRandomAnisotropicTensors) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> U(0.0, 1.0);
