@@ -59,12 +59,9 @@ TEST(FuzzCorpus, EveryDamagedSnapshotAndCheckpointIsRefusedNamingTheFile) {
       EXPECT_EQ(r.exit_code, 2) << f << "\n" << show(r);
       EXPECT_NE(r.err.find(f.string()), std::string::npos) << r.err;
       EXPECT_EQ(r.err.find("closing library"), std::string::npos) << f << "\n" << r.err;
-      // HDF5 would read this chunk's damaged size past its buffer: the size is checked first.
-      if (name == "checkpoint_fuzzed_chunk_size.h5")
-        EXPECT_NE(r.err.find("dataset '/Fields/position' in '" + f.string() +
-                             "' stores 4 bytes where chunk 0 needs 772: the file is damaged"),
-                  std::string::npos)
-            << r.err;
+      // (The corpus's checkpoints were written by an earlier schema, so --restart now refuses them
+      // as another scene before their particle data is read; IoCheckpoint.ADamagedChunkSizeIsCaught
+      // reads the fuzzed chunk size itself.)
     }
   }
 }

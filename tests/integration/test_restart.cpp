@@ -115,3 +115,86 @@ TEST(Restart, RefusesAFileThatIsNotACheckpoint) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("not-a-checkpoint.h5"), std::string::npos) << r.err;
 }
+
+namespace {
+
+// A 10-step cold collapse with a checkpoint at step 10, into dir/first; the checkpoint's path.
+fs::path first_leg(const fs::path& dir) {
+  auto args = common_args(dir / "first");
+  args.insert(args.end(), {"--set", "run.max_steps=10"});
+  const auto r = run_cli(args);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return dir / "first" / "checkpoint_00000010.h5";
+}
+
+}  // namespace
+
+TEST(Restart, RefusesACheckpointOfAnotherSceneListingTheKeysAndWritesNothing) {
+  // Issue 22, item 2: the gravity-only collapse's checkpoint into the SPH quickstart, and into
+  // the collapse itself with its resolution, its solver or its time-step criterion edited.
+  const fs::path dir = scratch_dir();
+  const fs::path checkpoint = first_leg(dir);
+  ASSERT_TRUE(fs::exists(checkpoint));
+  const auto other = run_cli({"run", source_path("scenarios/quickstart.yaml").string(), "--quiet", "--out",
+                              (dir / "quickstart").string(), "--restart", checkpoint.string()});
+  EXPECT_EQ(other.exit_code, 2) << other.err;
+  EXPECT_NE(other.err.find("cannot restart from " + checkpoint.string() + ": it was written by a different scene"),
+            std::string::npos)
+      << other.err;
+  EXPECT_NE(other.err.find("materials.ice.eos: (absent) -> tillotson"), std::string::npos) << other.err;
+  EXPECT_NE(other.err.find("... and "), std::string::npos) << "a long list is cut, with its count";
+  EXPECT_FALSE(fs::exists(dir / "quickstart")) << "a refused restart leaves no folder";
+  for (const auto& [set, key] : std::vector<std::pair<std::string, std::string>>{
+           {"bodies.sphere.nodes_across=9", "bodies.sphere.nodes_across: 8 -> 9"},
+           {"physics.gravity.solver=direct", "physics.gravity.solver: octree -> direct"},
+           {"timestep.acceleration.fraction=0.1", "timestep.acceleration.fraction: "}}) {
+    auto args = common_args(dir / "edited");
+    args.insert(args.end(), {"--set", set, "--restart", checkpoint.string()});
+    const auto r = run_cli(args);
+    EXPECT_EQ(r.exit_code, 2) << set << "\n" << r.err;
+    EXPECT_NE(r.err.find(key), std::string::npos) << set << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(dir / "edited" / "resolved.yaml")) << set;
+  }
+}
+
+TEST(Restart, AllowedChangesAreRecordedInTheManifest) {
+  const fs::path dir = scratch_dir();
+  const fs::path checkpoint = first_leg(dir);
+  auto args = common_args(dir / "first");
+  args.insert(args.end(), {"--set", "run.max_steps=14", "--set", "output.snapshot_every=0.1 t_ff", "--restart",
+                           checkpoint.string()});
+  const auto r = run_cli(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string manifest = read_text(dir / "first" / "manifest.json");
+  EXPECT_NE(manifest.find("\"from\": \"" + checkpoint.string() + "\""), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("\"key\": \"run.max_steps\""), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("\"checkpoint\": \"10\""), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("\"now\": \"14\""), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("\"key\": \"output.snapshot_every\""), std::string::npos) << manifest;
+  EXPECT_NE(read_text(dir / "first" / "run.log").find("restart: run.max_steps changed from 10 to 14"),
+            std::string::npos);
+}
+
+TEST(Restart, AnEditedCounterOrDiagnosticsRowInACheckpointIsRefused) {
+  // The particle data is checksummed by HDF5 (Fletcher-32); the rest (the snapshot counter, the
+  // diagnostics rows so far, the resolved scenario) by the checkpoint's own CRC-32.
+  if (run_command("/usr/bin/python3 -c 'import h5py'").exit_code != 0) GTEST_SKIP() << "no h5py";
+  const fs::path dir = scratch_dir();
+  const fs::path checkpoint = first_leg(dir);
+  for (const std::string edit :
+       {"s = f['State/integers']; s.attrs['snapshot_index'] = s.attrs['snapshot_index'] + 1",
+        "d = f['State/texts/diagnostics_rows']; b = bytearray(d[()]); i = b.rindex(b'1'); b[i:i+1] = b'2'; "
+        "d[()] = bytes(b)"}) {
+    const fs::path copy = dir / "edited.h5";
+    fs::copy_file(checkpoint, copy, fs::copy_options::overwrite_existing);
+    const auto py = run_command("/usr/bin/python3 -c " + shell_quote("import h5py\nf = h5py.File('" + copy.string() +
+                                                                       "', 'r+')\n" + edit + "\nf.close()"));
+    ASSERT_EQ(py.exit_code, 0) << py.err;
+    auto args = common_args(dir / "first");
+    args.insert(args.end(), {"--set", "run.max_steps=14", "--restart", copy.string()});
+    const auto r = run_cli(args);
+    EXPECT_EQ(r.exit_code, 2) << edit << "\n" << r.err;
+    EXPECT_NE(r.err.find(copy.string() + " is a damaged Ejecta checkpoint: the checksum"), std::string::npos)
+        << edit << "\n" << r.err;
+  }
+}

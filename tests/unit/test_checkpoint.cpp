@@ -246,10 +246,22 @@ TEST(IoCheckpoint, RefusesOtherFormatsAndVersions) {
   EXPECT_EQ(message_of([&] { ejecta::io::read_checkpoint(other, back); }),
             other.string() + " is not an Ejecta checkpoint (its format attribute is "
                              "'someone-elses-format', not 'ejecta-checkpoint')");
-  const fs::path future = make("future.h5", "ejecta-checkpoint", 2);
+  const fs::path future = make("future.h5", "ejecta-checkpoint", 3);
   EXPECT_EQ(message_of([&] { ejecta::io::read_checkpoint(future, back); }),
-            future.string() + " is an Ejecta checkpoint of format version 2; this build reads "
-                              "version 1");
+            future.string() + " is an Ejecta checkpoint of format version 3; this build reads "
+                              "versions 1 to 2");
+}
+
+TEST(IoCheckpoint, ADamagedChunkSizeIsCaught) {
+  // A fuzzer's input (tests/fuzz/corpus): HDF5 would read this chunk's damaged size past its
+  // buffer; the size is checked first.
+  const fs::path f = ejecta::test::source_path("tests/fuzz/corpus/snapshot/checkpoint_fuzzed_chunk_size.h5");
+  sdk::ParticleStore back;
+  const std::string e = message_of([&] { ejecta::io::read_checkpoint(f, back); });
+  EXPECT_NE(e.find("dataset '/Fields/position' in '" + f.string() +
+                   "' stores 4 bytes where chunk 0 needs 772: the file is damaged"),
+            std::string::npos)
+      << e;
 }
 
 TEST(IoCheckpoint, WrittenAtomicallyAndReadableByH5dump) {

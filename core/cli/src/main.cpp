@@ -19,6 +19,7 @@
 #include "ejecta/core/io/sinks.hpp"
 #include "ejecta/core/logging.hpp"
 #include "ejecta/core/plugin_loader.hpp"
+#include "ejecta/core/restart_check.hpp"
 #include "ejecta/core/problems.hpp"
 #include "ejecta/tools/reference_docs.hpp"
 #include "ejecta/core/scenario.hpp"
@@ -81,6 +82,10 @@ int run_command(const ScenarioArgs& a, bool quiet, const std::string& command_li
   // Simulation resolves the bodies (initial_conditions.hpp), so resolved.yaml comes from it.
   core::Simulation sim(std::move(scenario), loader);
   const std::string resolved = sim.scenario().resolved_yaml;
+  // A restart continues this scene only: the checkpoint's resolved scenario is compared with
+  // this one before the folder is touched (restart_check.hpp; exit 2 with the keys that differ).
+  std::vector<core::ScenarioChange> restart_changes;
+  if (restart) restart_changes = core::check_restart(*restart, sim.scenario());
   // One run per folder, and never over another run's results unless told (output_folder.hpp).
   const io::OutputFolder folder(out, restart ? io::OutputFolder::Earlier::continue_run
                                      : a.overwrite ? io::OutputFolder::Earlier::overwrite
@@ -100,6 +105,14 @@ int run_command(const ScenarioArgs& a, bool quiet, const std::string& command_li
                  std::to_string(used_threads) + (used_threads == 1 ? " thread)" : " threads)"));
 
   io::RunContext ctx{command_line, a.scenario, used_threads, !quiet && !a.json};
+  if (restart) {
+    ctx.restart_from = restart->string();
+    for (const auto& c : restart_changes) {
+      ctx.restart_changes.push_back({c.key, c.checkpoint, c.now});
+      if (c.key != "run.restart" && c.key != "output.directory")
+        sdk::log::info("restart: " + c.key + " changed from " + c.checkpoint + " to " + c.now);
+    }
+  }
   // SIGINT, SIGTERM, SIGHUP: stop at the end of the step with a checkpoint (interrupt.hpp).
   core::install_stop_handlers();
   io::Sinks sinks = io::attach_sinks(sim, ctx);

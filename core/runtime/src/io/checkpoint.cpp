@@ -1,8 +1,10 @@
 // Checkpoints: every field of the store bit for bit, its spec, and the scheduler's state.
 //
-// Layout (format "ejecta-checkpoint", version 1):
-//   /                 attributes format = "ejecta-checkpoint", format_version = 1 (int64),
-//                     particles = N (uint64), code = "Ejecta"
+// Layout (format "ejecta-checkpoint", version 2; version 1, without the checksum, is still read):
+//   /                 attributes format = "ejecta-checkpoint", format_version = 2 (int64),
+//                     particles = N (uint64), code = "Ejecta", checksum (uint64): the CRC-32 of
+//                     every part HDF5's own Fletcher-32 (on the field datasets) does not cover:
+//                     N, each field's spec, and the whole of /State (state_checksum below)
 //   /Fields/<name>    one dataset per field, in declaration order (link creation order is
 //                     tracked): real and integer fields N values, vec3 3 x N and symtensor 6 x N
 //                     (component-major, as the store keeps them). float64 is written and read
@@ -22,6 +24,7 @@
 #include <hdf5.h>
 
 #include <array>
+#include <boost/crc.hpp>
 #include <cstring>
 #include <optional>
 #include <utility>
@@ -38,7 +41,8 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kFormat = "ejecta-checkpoint";
-constexpr std::int64_t kFormatVersion = 1;
+constexpr std::int64_t kFormatVersion = 2;
+constexpr std::int64_t kFirstChecksummedVersion = 2;
 
 using namespace h5;  // NOLINT: the shared HDF5 plumbing (hdf5_util.hpp)
 
@@ -213,6 +217,39 @@ void select_row(hid_t space, int row, std::size_t n, bool two_d, const std::stri
   const hsize_t count[2] = {1, static_cast<hsize_t>(n)};
   check(H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr),
         "cannot select row " + std::to_string(row) + " of " + what);
+}
+
+// CRC-32 over N, the field specs in order and the scheduler state, each value as its bytes and
+// each text with its length first (so that no two different states share a byte stream).
+std::uint64_t state_checksum(std::size_t n, const std::vector<sdk::FieldSpec>& specs, const CheckpointState& st) {
+  boost::crc_32_type crc;
+  auto bytes = [&](const void* p, std::size_t size) { crc.process_bytes(p, size); };
+  auto u64 = [&](std::uint64_t v) { bytes(&v, sizeof v); };
+  auto i64 = [&](std::int64_t v) { bytes(&v, sizeof v); };
+  auto f64 = [&](double v) { bytes(&v, sizeof v); };
+  auto text = [&](const std::string& t) {
+    u64(t.size());
+    bytes(t.data(), t.size());
+  };
+  u64(n);
+  u64(specs.size());
+  for (const auto& f : specs) {
+    text(f.name);
+    i64(static_cast<std::int64_t>(f.type));
+    for (int d : {f.dimension.mass, f.dimension.length, f.dimension.time, f.dimension.temperature, f.dimension.angle})
+      i64(d);
+    text(f.output_name);
+    text(f.description);
+  }
+  i64(st.step);
+  f64(st.time);
+  u64(st.reals.size());
+  for (const auto& [k, v] : st.reals) text(k), f64(v);
+  u64(st.integers.size());
+  for (const auto& [k, v] : st.integers) text(k), i64(v);
+  u64(st.texts.size());
+  for (const auto& [k, v] : st.texts) text(k), text(v);
+  return crc.checksum();
 }
 
 void write_fields(hid_t file, const sdk::ParticleStore& store, const Where& w) {
@@ -456,6 +493,7 @@ void write_checkpoint(const fs::path& path, const sdk::ParticleStore& store,
     attr_int64(file, "format_version", kFormatVersion, root);
     attr_uint64(file, "particles", store.size(), root);
     attr_string(file, "code", "Ejecta", root);
+    attr_uint64(file, "checksum", state_checksum(store.size(), store.fields(), state), root);
     write_fields(file, store, w);
     write_state(file, state, w);
     file.close("cannot close " + file_what);
@@ -466,7 +504,7 @@ namespace {
 
 // read_checkpoint once the file is open: the header and every field checked before the store
 // is touched.
-CheckpointState read_opened_checkpoint(Handle& file, const fs::path& path, sdk::ParticleStore& store,
+CheckpointState read_opened_checkpoint(Handle& file, const fs::path& path, sdk::ParticleStore* store_or_null,
                                       const Where& w) {
   const std::string root = "group " + w.at("/");
   std::optional<std::string> format;
@@ -481,9 +519,9 @@ CheckpointState read_opened_checkpoint(Handle& file, const fs::path& path, sdk::
   if (has_attr(file, "format_version", root))
     version = read_number_attr<std::int64_t>(file, "format_version", H5T_NATIVE_INT64, H5T_INTEGER, root);
   if (!version) corrupt(path, "no integer 'format_version' attribute");
-  if (*version != kFormatVersion)
+  if (*version < 1 || *version > kFormatVersion)
     throw sdk::InputError(path.string() + " is an Ejecta checkpoint of format version " +
-                          std::to_string(*version) + "; this build reads version " +
+                          std::to_string(*version) + "; this build reads versions 1 to " +
                           std::to_string(kFormatVersion));
   std::optional<std::uint64_t> particles;
   if (has_attr(file, "particles", root))
@@ -497,7 +535,21 @@ CheckpointState read_opened_checkpoint(Handle& file, const fs::path& path, sdk::
   for (const auto& link : link_names(fields, w.at("/Fields")))
     entries.push_back(read_field_spec(fields, link, n, path, w));
   CheckpointState state = read_state(file, path, w);
+  if (*version >= kFirstChecksummedVersion) {
+    std::optional<std::uint64_t> stored;
+    if (has_attr(file, "checksum", root))
+      stored = read_number_attr<std::uint64_t>(file, "checksum", H5T_NATIVE_UINT64, H5T_INTEGER, root);
+    if (!stored) corrupt(path, "no integer 'checksum' attribute");
+    std::vector<sdk::FieldSpec> specs;
+    for (const auto& e : entries) specs.push_back(e.spec);
+    if (*stored != state_checksum(n, specs, state))
+      corrupt(path, "the checksum of its header, field descriptions and run state (" + w.at("/State") +
+                        ": step, time, counters, diagnostics so far, resolved scenario) does not match: " +
+                        "a part was changed after it was written");
+  }
 
+  if (!store_or_null) return state;  // read_checkpoint_state: the state alone, checked
+  sdk::ParticleStore& store = *store_or_null;
   // The store decides what "agrees" means; try each spec against a copy of the declared one
   // first, so that a conflict leaves the store as it was.
   for (const auto& e : entries) {
@@ -521,7 +573,9 @@ CheckpointState read_opened_checkpoint(Handle& file, const fs::path& path, sdk::
 
 }  // namespace
 
-CheckpointState read_checkpoint(const fs::path& path, sdk::ParticleStore& store) {
+namespace {
+
+CheckpointState read_checkpoint_file(const fs::path& path, sdk::ParticleStore* store) {
   QuietHdf5 quiet;
   const Where w{path.string()};
   std::error_code ec;
@@ -547,5 +601,13 @@ CheckpointState read_checkpoint(const fs::path& path, sdk::ParticleStore& store)
     corrupt(path, e.what());
   }
 }
+
+}  // namespace
+
+CheckpointState read_checkpoint(const fs::path& path, sdk::ParticleStore& store) {
+  return read_checkpoint_file(path, &store);
+}
+
+CheckpointState read_checkpoint_state(const fs::path& path) { return read_checkpoint_file(path, nullptr); }
 
 }  // namespace ejecta::io

@@ -73,6 +73,13 @@ void ManifestSink::write(const std::string& status, const core::RunEnded* end) c
                            {"bytes", sim_.store().size() * sizeof(double) * static_cast<std::size_t>(sdk::components(f.type))}});
   j["memory_bytes"] = sim_.store().bytes();
   j["approximations"] = sim_.approximations();
+  if (!ctx_.restart_from.empty()) {
+    // What the continuation changed, each allowed key with both values (restart_check.hpp).
+    json changed = json::array();
+    for (const auto& [key, before, now] : ctx_.restart_changes)
+      changed.push_back({{"key", key}, {"checkpoint", before}, {"now", now}});
+    j["restart"] = {{"from", ctx_.restart_from}, {"changed", changed}};
+  }
   j["timings_s"] = sim_.timings();
   j["steps"] = last_.step;
   j["timesteps"] = sim_.scenario().run.string("timesteps");

@@ -26,4 +26,9 @@ void write_checkpoint(const std::filesystem::path& path, const sdk::ParticleStor
 // file that is not an Ejecta checkpoint.
 CheckpointState read_checkpoint(const std::filesystem::path& path, sdk::ParticleStore& store);
 
+// The scheduler state alone (the resolved scenario among its texts), with every check
+// read_checkpoint makes of the header, the field descriptions and the checksum; the particle
+// data is not read. For comparing a checkpoint with the scenario that asks to continue it.
+CheckpointState read_checkpoint_state(const std::filesystem::path& path);
+
 }  // namespace ejecta::io
