@@ -476,3 +476,28 @@ TEST(CliThreads, ACountPastTheLimitIsRefusedByEveryCommandThatTakesOne) {
     EXPECT_NE(r.err.find("--threads: Value 100000 not in range 0 to 1024"), std::string::npos) << args.front() << ": " << r.err;
   }
 }
+
+TEST(CliPlugins, AMalformedLibraryOnThePathIsListedAsRefusedAndNothingCrashes) {
+  // A library whose entry has a null register function, on EJECTA_PLUGIN_PATH beside the real
+  // ones: `ejecta plugins` lists it as refused, check and describe go on (they load what the
+  // scene names), and docs, which documents every library, refuses it by name (exit 2).
+  const std::string path = std::string(EJECTA_TEST_PLUGIN_DIR) + "/test-malformed:" + EJECTA_PLUGIN_BUILD_DIR;
+  auto with = [&](const std::vector<std::string>& args) {
+    std::string line = "cd " + shell_quote(EJECTA_SOURCE_DIR) + " && EJECTA_TEST_MALFORMED=null_register " +
+                       "EJECTA_PLUGIN_PATH=" + shell_quote(path) + " " + shell_quote(EJECTA_CLI);
+    for (const auto& a : args) line += " " + shell_quote(a);
+    return run_command(line);
+  };
+  const auto plugins = with({"plugins", "--json"});
+  ASSERT_EQ(plugins.exit_code, 0) << show(plugins);
+  EXPECT_NE(plugins.out.find("has no register function in its entry"), std::string::npos) << plugins.out;
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"check", "scenarios/quickstart.yaml"}, {"describe", "hydro", "sph"}}) {
+    const auto r = with(args);
+    EXPECT_EQ(r.exit_code, 0) << args[0] << "\n" << show(r);
+  }
+  const auto docs = with({"docs", "--output", (ejecta::test::scratch_dir() / "reference.md").string()});
+  EXPECT_EQ(docs.exit_code, 2) << show(docs);
+  EXPECT_NE(docs.err.find("libejecta-test-malformed.so' has no register function in its entry"), std::string::npos)
+      << docs.err;
+}

@@ -185,3 +185,31 @@ TEST(PluginLoader, OlderMinorAbiMayDifferOnlyInTheSdkHash) {
   EXPECT_FALSE(core::fingerprint_compatible("gcc-12|libstdc++-cxx11abi1|asan|sdk-2222222222222222", 2, ours, 3));
   EXPECT_FALSE(core::fingerprint_compatible("gcc-12|libstdc++-cxx11abi0|sdk-1111111111111111", 2, ours, 3));
 }
+
+TEST(PluginLoader, RefusesAMalformedEntryNamingTheLibraryBeforeCallingAnything) {
+  // tests/plugins/malformed: one library, its entry broken as EJECTA_TEST_MALFORMED says. Each
+  // used to crash every command that discovers plugins (a null register function or name).
+  const fs::path lib = test_plugin("test-malformed");
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"null_register", "has no register function in its entry"},
+      {"null_name", "has a null plugin name in its entry"},
+      {"null_fingerprint", "has a null build fingerprint in its entry"},
+      {"empty_name", "has an empty plugin name"},
+      {"unterminated_name", "has a plugin name longer than 4096 bytes (or not terminated)"},
+      {"short_struct", "has an entry of 8 bytes, too short to hold its ABI version"}};
+  for (const auto& [what, expected] : cases) {
+    ::setenv("EJECTA_TEST_MALFORMED", what.c_str(), 1);
+    core::Registry reg;
+    core::PluginLoader loader(reg);
+    const std::string msg = load_error(loader, lib);
+    EXPECT_NE(msg.find("libejecta-test-malformed.so' " + expected + ": rebuild the plugin with EJECTA_PLUGIN"),
+              std::string::npos)
+        << what << ": " << msg;
+    EXPECT_TRUE(reg.entries().empty()) << what;
+  }
+  ::setenv("EJECTA_TEST_MALFORMED", "valid", 1);
+  core::Registry reg;
+  core::PluginLoader loader(reg);
+  EXPECT_EQ(load_error(loader, lib), "(no error)");
+  ::unsetenv("EJECTA_TEST_MALFORMED");
+}

@@ -1,6 +1,8 @@
 #include "ejecta/core/plugin_loader.hpp"
 
 #include <algorithm>
+#include <cstddef>
+#include <cstring>
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 #include <cstdlib>
@@ -145,7 +147,13 @@ std::shared_ptr<const LoadedLibrary> PluginLoader::load(const fs::path& library_
   const EjectaPluginEntryV1* entry = lib->get<const EjectaPluginEntryV1*()>(EJECTA_PLUGIN_ENTRY_SYMBOL)();
   if (!entry) throw sdk::InputError("plugin library '" + path.string() + "' returned no entry");
 
-  // Check what the plugin was built for before touching anything else it provides.
+  // Check what the plugin was built for before touching anything else it provides: the size
+  // first (an older or foreign struct may be shorter than the fields read below), then the ABI.
+  auto refuse = [&](const std::string& why) {
+    throw sdk::InputError("plugin library '" + path.string() + "' " + why + ": rebuild the plugin with EJECTA_PLUGIN");
+  };
+  if (entry->struct_size < offsetof(EjectaPluginEntryV1, abi_minor) + sizeof(entry->abi_minor))
+    refuse("has an entry of " + std::to_string(entry->struct_size) + " bytes, too short to hold its ABI version");
   if (entry->abi_major != EJECTA_ABI_MAJOR || entry->abi_minor > EJECTA_ABI_MINOR)
     throw sdk::InputError("plugin library '" + path.string() + "' was built for plugin ABI " +
                           abi_text(entry->abi_major, entry->abi_minor) + ", but this ejecta (" +
@@ -156,7 +164,21 @@ std::shared_ptr<const LoadedLibrary> PluginLoader::load(const fs::path& library_
     throw sdk::InputError("plugin library '" + path.string() + "' has an entry of " +
                           std::to_string(entry->struct_size) + " bytes, expected " +
                           std::to_string(sizeof(EjectaPluginEntryV1)) + ": rebuild the plugin");
-  const std::string theirs = entry->fingerprint ? entry->fingerprint : "";
+  // Every string a NUL-terminated one of bounded length, and a register function: a null or
+  // runaway pointer here would crash every command that discovers plugins.
+  constexpr std::size_t kMaxText = 4096;
+  auto text = [&](const char* p, const char* what) {
+    if (!p) refuse(std::string("has a null ") + what + " in its entry");
+    const std::size_t len = strnlen(p, kMaxText + 1);
+    if (len > kMaxText) refuse(std::string("has a ") + what + " longer than " + std::to_string(kMaxText) + " bytes (or not terminated)");
+    return std::string(p, len);
+  };
+  const std::string name = text(entry->plugin_name, "plugin name");
+  if (name.empty()) refuse("has an empty plugin name");
+  const std::string version = text(entry->plugin_version, "plugin version");
+  const std::string sdk_version = text(entry->sdk_version, "SDK version");
+  const std::string theirs = text(entry->fingerprint, "build fingerprint");
+  if (!entry->register_all) refuse("has no register function in its entry");
   const std::string ours = EJECTA_BUILD_FINGERPRINT;
   if (!fingerprint_compatible(theirs, entry->abi_minor, ours, EJECTA_ABI_MINOR))
     throw sdk::InputError("plugin library '" + path.string() + "' was built with fingerprint '" +
@@ -165,9 +187,9 @@ std::shared_ptr<const LoadedLibrary> PluginLoader::load(const fs::path& library_
 
   auto loaded = std::make_shared<LoadedLibrary>();
   loaded->path = path;
-  loaded->plugin_name = entry->plugin_name ? entry->plugin_name : path.stem().string();
-  loaded->plugin_version = entry->plugin_version ? entry->plugin_version : "";
-  loaded->sdk_version = entry->sdk_version ? entry->sdk_version : "";
+  loaded->plugin_name = name;
+  loaded->plugin_version = version;
+  loaded->sdk_version = sdk_version;
   loaded->fingerprint = theirs;
   loaded->abi_major = entry->abi_major;
   loaded->abi_minor = entry->abi_minor;
