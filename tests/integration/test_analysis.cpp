@@ -133,6 +133,43 @@ TEST(AnalysisInRuns, AnalyzeRefusesBadInputWithAClearMessage) {
   EXPECT_NE(r.err.find("'clumps' is not one of the passes given (bound-mass); add --pass clumps"), std::string::npos) << r.err;
 }
 
+TEST(AnalysisInRuns, AnalyzeRefusesParticleDataNoRunWritesNamingTheFirstOffender) {
+  // Issue 22, item 6: a snapshot edited (or made elsewhere) with a NaN position, a negative
+  // mass, no particles, or a Header count that disagrees with its datasets.
+  if (run_command("/usr/bin/python3 -c 'import h5py'").exit_code != 0) GTEST_SKIP() << "no h5py";
+  const fs::path dir = scratch_dir();
+  const fs::path out = dir / "out";
+  ASSERT_EQ(run(write_ball(dir), out).exit_code, 0);
+  const fs::path snap = out / "snapshot_0000.h5";
+  struct Case {
+    const char* edit;
+    const char* expected;
+  };
+  const Case cases[] = {
+      {"c = f['PartType1/Coordinates']; x = c[()]; x[3, 1] = float('nan'); c[...] = x",
+       "particle 3 (id 4) has a non-finite position (-875000, nan, -125000)"},
+      {"v = f['PartType1/Velocities']; x = v[()]; x[5, 0] = float('inf'); v[...] = x",
+       "particle 5 (id 6) has a non-finite velocity (inf, 0, 0)"},
+      {"m = f['PartType1/Masses']; x = m[()]; x[7] = -x[7]; m[...] = x", "particle 7 (id 8) has mass -"},
+      {"h = f['Header']; n = h.attrs['NumPart_ThisFile']; n[1] += 1; h.attrs['NumPart_ThisFile'] = n",
+       "its Header says NumPart_ThisFile = 281 particles of PartType1, but /PartType1/Masses holds 280"},
+      {"g = f['PartType1']\nfor k in list(g.keys()):\n    s = g[k].shape; d = g[k].dtype; del g[k]; "
+       "g.create_dataset(k, (0,) + s[1:], dtype=d)\nh = f['Header']; n = h.attrs['NumPart_ThisFile']; n[1] = 0; "
+       "h.attrs['NumPart_ThisFile'] = n",
+       "holds no particles: there is nothing to analyse"}};
+  for (const Case& c : cases) {
+    const fs::path copy = dir / "edited.h5";
+    fs::copy_file(snap, copy, fs::copy_options::overwrite_existing);
+    const auto py = run_command("/usr/bin/python3 -c " + shell_quote("import h5py\nf = h5py.File('" + copy.string() +
+                                                                       "', 'r+')\n" + c.edit + "\nf.close()"));
+    ASSERT_EQ(py.exit_code, 0) << c.edit << "\n" << py.err;
+    const auto r = run_cli({"analyze", copy.string(), "--pass", "bound-mass"});
+    EXPECT_EQ(r.exit_code, 2) << c.edit << "\n" << show(r);
+    EXPECT_NE(r.err.find("snapshot '" + copy.string() + "'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.edit << "\n" << r.err;
+  }
+}
+
 TEST(AnalysisInRuns, StopsWhenTheValueIsSteady) {
   const fs::path dir = scratch_dir(), out = dir / "out";
   const auto r = run(write_ball(dir), out,

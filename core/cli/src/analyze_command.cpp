@@ -128,6 +128,7 @@ int run(const Args& a) {
   if (a.threads > 0) omp_set_num_threads(a.threads);
   const fs::path path = a.snapshot;
   const core::verification::Snapshot snap = core::verification::read_snapshot(path);
+  core::verification::check_particles(snap);  // finite, positive, not empty: or exit 2 naming the particle
   sdk::ParticleStore store = store_of(snap);
   const sdk::SceneInfo scene = scene_of(snap);
   const auto settings = settings_by_pass(a);

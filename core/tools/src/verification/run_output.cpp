@@ -15,6 +15,7 @@
 #include "ejecta/core/io/hdf5_util.hpp"
 #include "ejecta/core/scenario.hpp"
 #include "ejecta/sdk/error.hpp"
+#include "ejecta/sdk/format.hpp"
 
 namespace ejecta::core::verification {
 
@@ -107,6 +108,16 @@ Snapshot read_snapshot_h5(const fs::path& file) {
       s.mass.resize(dims[0]);
     }
     const std::size_t n = s.mass.size();
+    // The Header's count of this particle type (GADGET/SWIFT NumPart_ThisFile), where written,
+    // must be the datasets' length: a file edited or assembled by hand may disagree.
+    if (H5Aexists(header, "NumPart_ThisFile") > 0) {
+      const std::vector<double> counts = read_doubles_attr(header, "NumPart_ThisFile", 6, where);
+      const double count = counts[group_name == "PartType0" ? 0 : 1];
+      if (count != static_cast<double>(n))
+        throw sdk::InputError("snapshot '" + file.string() + "': its Header says NumPart_ThisFile = " +
+                              sdk::format_number(count) + " particles of " + group_name + ", but /" + group_name +
+                              "/Masses holds " + std::to_string(n));
+    }
     s.mass = read_rows<double>(g, group_name, "Masses", n, 1, w);
     auto vec3 = [&](const std::string& name, std::array<std::vector<double>, 3>& out, const std::vector<double>& add) {
       const std::vector<double> rows = read_rows<double>(g, group_name, name, n, 3, w);
@@ -220,6 +231,29 @@ Diagnostics read_diagnostics(const fs::path& file) {
   }
   if (d.rows.empty()) throw sdk::InputError("'" + file.string() + "' has no rows");
   return d;
+}
+
+void check_particles(const Snapshot& s) {
+  const std::string file = "snapshot '" + s.path.string() + "'";
+  if (s.size() == 0) throw sdk::InputError(file + " holds no particles: there is nothing to analyse");
+  auto finite3 = [](const std::array<std::vector<double>, 3>& v, std::size_t i) {
+    return v[0].empty() || (std::isfinite(v[0][i]) && std::isfinite(v[1][i]) && std::isfinite(v[2][i]));
+  };
+  auto text3 = [](const std::array<std::vector<double>, 3>& v, std::size_t i) {
+    return "(" + sdk::format_number(v[0][i]) + ", " + sdk::format_number(v[1][i]) + ", " + sdk::format_number(v[2][i]) +
+           ")";
+  };
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    std::string what;
+    if (!finite3(s.position, i)) what = "a non-finite position " + text3(s.position, i);
+    else if (!finite3(s.velocity, i)) what = "a non-finite velocity " + text3(s.velocity, i);
+    else if (!(std::isfinite(s.mass[i]) && s.mass[i] > 0)) what = "mass " + sdk::format_number(s.mass[i]) + " (not positive and finite)";
+    if (what.empty()) continue;
+    throw sdk::InputError(file + ": particle " + std::to_string(i) +
+                          (s.id.empty() ? std::string() : " (id " + std::to_string(s.id[i]) + ")") + " has " + what +
+                          "; a snapshot Ejecta wrote never has (the run's guard stops first): the file was changed or "
+                          "comes from elsewhere");
+  }
 }
 
 }  // namespace ejecta::core::verification

@@ -38,6 +38,11 @@ std::vector<std::filesystem::path> snapshot_files(const std::filesystem::path& r
 
 Snapshot read_snapshot(const std::filesystem::path& file);
 
+// Throws sdk::InputError, naming the file and the first offending particle (index and id), for a
+// snapshot with no particles, a non-finite position or velocity, or a mass that is not positive
+// and finite: input an analysis would turn into nonsense (a NaN "clump", a nan fraction).
+void check_particles(const Snapshot& s);
+
 // Throws sdk::InputError naming `what` (a dataset such as "Densities") and the file when the
 // vector is empty (the snapshot lacks that dataset).
 void require_dataset(const Snapshot& s, const std::vector<double>& data, const std::string& what);
