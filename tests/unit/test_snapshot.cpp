@@ -6,7 +6,10 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <limits>
 #include <set>
 #include <string>
@@ -572,6 +575,44 @@ TEST(IoSnapshot, TimeSeriesIsRewrittenAtomically) {
   ejecta::io::write_time_series_xdmf(dir / "run.xmf", {{"a.h5", 0.0}, {"b.h5", 1.0}}, store);
   EXPECT_EQ(dir_entries(dir), std::vector<std::string>{"run.xmf"});
   EXPECT_EQ(xpath(dir / "run.xmf", "count(//Grid[@CollectionType='Temporal']/Grid)"), "2");
+}
+
+TEST(IoSnapshot, TimeSeriesAppendsInPlaceToTheBytesOfTheWholeFile) {
+  // Issue 22, item 7: the run's snapshots.xmf grows by one grid per snapshot, written over the
+  // closing tags; after every append the file is the one write_time_series_xdmf makes of the
+  // whole list, byte for byte, and valid XML. 3000 snapshots take a fraction of a second (the
+  // whole-file rewrite wrote 3000 x 1500 grids, about 7 GB).
+  const fs::path dir = scratch_dir();
+  const auto store = make_store();
+  std::vector<ejecta::io::SnapshotRecord> records;
+  const fs::path appended = dir / "appended.xmf", whole = dir / "whole.xmf";
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < 3000; ++k) {
+    records.push_back({"snapshot_" + std::to_string(k) + ".h5", 0.1 * k});
+    ejecta::io::append_time_series_xdmf(appended, records, store);
+    if (k < 5 || k % 1000 == 999) {
+      ejecta::io::write_time_series_xdmf(whole, records, store);
+      ASSERT_EQ(read_text(appended), read_text(whole)) << "after " << k + 1 << " snapshots";
+    }
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("3000 appends and 7 whole-file writes: %.2f s\n", seconds);
+  EXPECT_EQ(run_command("xmllint --noout " + shell_quote(appended.string())).exit_code, 0);
+  EXPECT_EQ(xpath(appended, "count(//Grid[@CollectionType='Temporal']/Grid)"), "3000");
+#if !defined(__SANITIZE_ADDRESS__)
+  EXPECT_LT(seconds, 20.0);
+#endif
+  // A file that does not end as this writer leaves it (cut short, or someone else's) is
+  // rewritten whole, never appended to.
+  {
+    std::string text = read_text(appended);
+    text.resize(text.size() - 10);
+    std::ofstream(appended, std::ios::binary | std::ios::trunc) << text;
+  }
+  records.push_back({"snapshot_3000.h5", 300.0});
+  ejecta::io::append_time_series_xdmf(appended, records, store);
+  ejecta::io::write_time_series_xdmf(whole, records, store);
+  EXPECT_EQ(read_text(appended), read_text(whole));
 }
 
 TEST(IoSnapshot, YtLoadsItWithUnits) {

@@ -30,9 +30,12 @@
 #include <hdf5.h>
 
 #include <array>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <set>
 
 #include "ejecta/core/io/atomic_file.hpp"
@@ -392,6 +395,7 @@ std::string xdmf_header() {
          "  <Domain>\n";
 }
 constexpr const char* kXdmfFooter = "  </Domain>\n</Xdmf>\n";
+constexpr const char* kSeriesClose = "    </Grid>\n";  // the temporal collection's end
 
 }  // namespace
 
@@ -437,9 +441,35 @@ void write_time_series_xdmf(const fs::path& xmf_path, const std::vector<Snapshot
   for (const auto& s : snapshots)
     append_grid(xml, "      ", s.h5_path.stem().string(), s.time, s.h5_path.generic_string(),
                 group, store.size(), fields);
-  xml += "    </Grid>\n";
-  xml += kXdmfFooter;
+  xml += std::string(kSeriesClose) + kXdmfFooter;
   write_text_atomic(xmf_path, xml);
+}
+
+void append_time_series_xdmf(const fs::path& xmf_path, const std::vector<SnapshotRecord>& snapshots,
+                             const sdk::ParticleStore& store) {
+  const std::string tail = std::string(kSeriesClose) + kXdmfFooter;
+  std::error_code ec;
+  const auto size = fs::file_size(xmf_path, ec);
+  if (snapshots.size() < 2 || ec || size < tail.size() || !fs::is_regular_file(xmf_path, ec))
+    return write_time_series_xdmf(xmf_path, snapshots, store);
+  {
+    std::fstream f(xmf_path, std::ios::in | std::ios::out | std::ios::binary);
+    std::string last(tail.size(), '\0');
+    const auto at = static_cast<std::streamoff>(size - tail.size());
+    if (f && f.seekg(at) && f.read(last.data(), static_cast<std::streamsize>(last.size())) && last == tail) {
+      const SnapshotRecord& s = snapshots.back();
+      std::string xml;
+      append_grid(xml, "      ", s.h5_path.stem().string(), s.time, s.h5_path.generic_string(), particle_group(store),
+                  store.size(), output_fields(store));
+      xml += tail;
+      f.seekp(at);
+      f.write(xml.data(), static_cast<std::streamsize>(xml.size()));
+      f.flush();
+      if (f) return;
+      throw sdk::RuntimeError("cannot append to the time series '" + xmf_path.string() + "': " + std::strerror(errno));
+    }
+  }
+  write_time_series_xdmf(xmf_path, snapshots, store);  // not the file this writer left
 }
 
 }  // namespace ejecta::io

@@ -59,10 +59,15 @@ SnapshotSink::SnapshotSink(core::Simulation& sim) : sim_(sim) {
     info.scene = sim_.scene();
     fit_box(sim_.store(), info);
     write_snapshot(sim_.output_dir() / name, sim_.store(), info);
-    // Keep the series in index order; a restart may rewrite an index.
-    if (static_cast<std::size_t>(e.index) < written_.size()) written_.resize(static_cast<std::size_t>(e.index));
+    // Keep the series in index order; a restart may rewrite an index, and then (and at the
+    // first snapshot of a run or a continuation) the file is written whole, else appended to.
+    const bool rewound = static_cast<std::size_t>(e.index) < written_.size();
+    if (rewound) written_.resize(static_cast<std::size_t>(e.index));
     written_.push_back({name, e.step.time});
-    write_time_series_xdmf(sim_.output_dir() / "snapshots.xmf", written_, sim_.store());
+    const std::filesystem::path series = sim_.output_dir() / "snapshots.xmf";
+    if (rewound || !series_whole_) write_time_series_xdmf(series, written_, sim_.store());
+    else append_time_series_xdmf(series, written_, sim_.store());
+    series_whole_ = true;
     sdk::log::debug("wrote " + name);
   });
 }

@@ -24,6 +24,7 @@ class SnapshotSink {
  private:
   core::Simulation& sim_;
   std::vector<SnapshotRecord> written_;
+  bool series_whole_ = false;  // snapshots.xmf written whole by this run: later snapshots append
 };
 
 // diagnostics.csv: step,time,dt,e_kin,e_int,e_pot,e_tot,px,py,pz,lx,ly,lz,limited_by, then one

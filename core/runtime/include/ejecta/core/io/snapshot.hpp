@@ -62,4 +62,16 @@ void write_time_series_xdmf(const std::filesystem::path& xmf_path,
                             const std::vector<SnapshotRecord>& snapshots,
                             const sdk::ParticleStore& store);
 
+// The same file after `snapshots.back()` was added to a series whose file already holds every
+// earlier one: the new grid is written in place over the closing tags (which it then repeats),
+// so a run's snapshots cost O(1) each instead of O(snapshots) (a run with a snapshot every step
+// used to slow to seconds per snapshot after a few thousand). Falls back to
+// write_time_series_xdmf when the file is missing or does not end with the closing tags this
+// writer leaves (an older or damaged file). The result is byte for byte the whole file's.
+// A crash in the middle of the append can leave the file unfinished; a restart rewrites it
+// whole from the checkpoint's records.
+void append_time_series_xdmf(const std::filesystem::path& xmf_path,
+                             const std::vector<SnapshotRecord>& snapshots,
+                             const sdk::ParticleStore& store);
+
 }  // namespace ejecta::io
