@@ -78,8 +78,10 @@ Mat rebuild(const Solver& es, F f) {
 // bites (an H within them is left bit for bit). Returns the eigenvalues after limiting, ascending.
 // With `inverse`, also H^-1 (the kernel's ellipsoid, for output).
 Vec limit(Mat& H, double lo, double hi, double ratio, Mat* inverse = nullptr) {
+  // Eigenvalues alone in the common case (every particle, every sub-step): the eigenvectors
+  // are wanted only where a limit bites.
   Solver es;
-  es.computeDirect(H);
+  es.computeDirect(H, Eigen::EigenvaluesOnly);
   const Vec l = es.eigenvalues();  // ascending
   if (!l.allFinite()) {
     if (inverse) inverse->setConstant(std::numeric_limits<double>::quiet_NaN());
