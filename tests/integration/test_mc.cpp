@@ -116,3 +116,15 @@ TEST(BombardmentCli, EachKindOfScenarioNamesTheCommandThatRunsIt) {
 }
 
 }  // namespace
+
+TEST(BombardmentCli, ARunCountWhoseTalliesCannotFitIsRefusedBeforeAnythingIsWritten) {
+  // Issue 22, item 4: every run's tally is kept; 1e11 runs of 6 moons need about 1e5 GiB. Refused
+  // with the estimate (this used to grow to gigabytes before any progress), the folder not made.
+  const fs::path out = ejecta::test::scratch_dir() / "mc";
+  const auto r = run_cli_in_source({"mc", "scenarios/lhb-saturn.yaml", "--runs", "100000000000", "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("ejecta mc: the Monte Carlo needs at least"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(6 target(s) x 100000000000 runs x"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("lower bombardment.runs (--runs)"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}

@@ -26,6 +26,7 @@
 #include "commands.hpp"
 #include "ejecta/core/io/atomic_file.hpp"
 #include "ejecta/tools/plot.hpp"
+#include "ejecta/core/limits.hpp"
 #include "ejecta/core/plugin_loader.hpp"
 #include "ejecta/core/scenario.hpp"
 #include "ejecta/core/suggest.hpp"
@@ -200,8 +201,15 @@ int grid(const EosArgs& a, const LoadedEos& l) {
     us = default_energies(l);
   }
 
-  // One batch call per isoenergetic line.
+  // One batch call per isoenergetic line. The table is held whole (values, then its CSV text,
+  // about 120 bytes a state) before it is written: refuse one that cannot fit (issue 22, item 4).
   const std::size_t n = rhos.size();
+  {
+    const std::uint64_t states = static_cast<std::uint64_t>(n) * us.size();
+    core::check_memory(states * 120, "ejecta eos --grid: the table",
+                       std::to_string(n) + " densities x " + std::to_string(us.size()) + " energies x 120 bytes",
+                       "give fewer points (--rho-range LO:HI:N) or energies");
+  }
   std::vector<std::vector<double>> pressure(us.size(), std::vector<double>(n)), sound(us.size(), std::vector<double>(n));
   std::size_t bad = 0;
   std::string first_bad;

@@ -77,6 +77,7 @@ int run_mc(const McArgs& a) {
                           "simulation scenario with `ejecta run " + a.scenario + "`");
   const core::BombardmentScenario s = core::load_bombardment(a.scenario, options, loader);
   const core::BombardmentComponents c = core::make_bombardment_components(s, loader);
+  core::check_bombardment_memory(s, c);  // before anything is written
   fs::create_directories(s.output);
   io::write_text_atomic(s.output / "resolved.yaml", s.resolved_yaml);
 

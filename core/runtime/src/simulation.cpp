@@ -6,9 +6,11 @@
 #include <utility>
 
 #include "ejecta/core/initial_conditions.hpp"
+#include "ejecta/core/limits.hpp"
 #include "ejecta/core/plugin_loader.hpp"
 #include "ejecta/core/problems.hpp"
 #include "ejecta/core/suggest.hpp"
+#include "ejecta/sdk/constants.hpp"
 #include "ejecta/sdk/error.hpp"
 #include "ejecta/sdk/format.hpp"
 #include "ejecta/sdk/log.hpp"
@@ -146,10 +148,50 @@ Simulation::Simulation(Scenario scenario, PluginLoader& loader) : loader_(loader
     scene_.target_body = scenario_.reference_body;
     scene_.target_mass = ref.mass();
   }
-  if (!scenario_.run.has("restart")) place_bodies();
+  if (!scenario_.run.has("restart")) {
+    check_scene_memory();
+    place_bodies();
+  }
 }
 
 Simulation::~Simulation() = default;
+
+void Simulation::check_scene_memory() const {
+  // Nodes each body will have, from what its placer is asked for: a count, or nodes_across
+  // over a sphere ((pi/6) n^3 of a lattice) or a box (its volume over the spacing along its
+  // longest edge, cubed). A matched impactor has the target's node mass.
+  const auto& bodies = scenario_.bodies;
+  std::vector<double> nodes(bodies.size(), 0.0);
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    const BodySpec& body = bodies[b];
+    const double n = static_cast<double>(body.nodes_across);
+    if (body.count > 0) nodes[b] = static_cast<double>(body.count);
+    else if (n > 0 && body.shape == sdk::BodyShape::box) {
+      const double d = body.size.maxCoeff() / n;
+      nodes[b] = d > 0 ? body.size.x() / d * (body.size.y() / d) * (body.size.z() / d) : 0.0;
+    } else if (n > 0) {
+      nodes[b] = sdk::constants::pi / 6.0 * n * n * n;
+    }
+  }
+  const auto& impact = scenario_.impact;
+  if (impact && impact->match_node_mass && nodes[impact->target] > 0)
+    nodes[impact->impactor] = bodies[impact->impactor].mass() / (bodies[impact->target].mass() / nodes[impact->target]);
+  double total = 0;
+  for (double n : nodes) total += n;
+  if (!(total < 1.8e19)) total = 1.8e19;  // keeps the byte count in range; far past any machine
+  const auto bytes = static_cast<std::uint64_t>(total) * kMinBytesPerNode;
+  char how[160];
+  std::snprintf(how, sizeof how, "about %.3g nodes x %llu bytes, its fields and tree alone", total,
+                static_cast<unsigned long long>(kMinBytesPerNode));
+  // Located at the body with the most nodes, the one to shrink.
+  const auto largest = static_cast<std::size_t>(std::max_element(nodes.begin(), nodes.end()) - nodes.begin());
+  try {
+    check_memory(bytes, "the scene", how,
+                 "lower bodies." + bodies[largest].name + ".nodes_across (or count)");
+  } catch (const sdk::InputError& e) {
+    throw_at(bodies[largest].where, "bodies." + bodies[largest].name + ": " + e.what(), scenario_);
+  }
+}
 
 namespace {
 

@@ -12,6 +12,7 @@
 #include <exception>
 #include <mutex>
 
+#include "ejecta/core/limits.hpp"
 #include "ejecta/tools/random_streams.hpp"
 #include "ejecta/sdk/constants.hpp"
 #include "ejecta/sdk/error.hpp"
@@ -146,6 +147,17 @@ constexpr std::int64_t kMaxHistogramBin = 10000;
 
 }  // namespace
 
+void check_bombardment_memory(const BombardmentScenario& s, const BombardmentComponents& c) {
+  // Every run's tally is kept until the end (the percentiles need each run's largest ratio).
+  const std::uint64_t per_run = sizeof(RunTally) + 8 * (s.thresholds.size() + c.outcome->regimes().size()) + 64 + 8;
+  char how[200];
+  std::snprintf(how, sizeof how, "%zu target(s) x %lld runs x %llu bytes of each run's tally", s.targets.size(),
+                static_cast<long long>(s.runs), static_cast<unsigned long long>(per_run));
+  const double bytes = double(s.targets.size()) * double(s.runs) * double(per_run);
+  check_memory(bytes < 1.8e19 ? static_cast<std::uint64_t>(bytes) : std::uint64_t(1.8e19), "ejecta mc: the Monte Carlo",
+               how, "lower bombardment.runs (--runs)");
+}
+
 BombardmentResult run_bombardment(const BombardmentScenario& s, const BombardmentComponents& c,
                                   const std::function<void(std::int64_t, std::int64_t)>& progress) {
   const auto start = Clock::now();
@@ -155,6 +167,7 @@ BombardmentResult run_bombardment(const BombardmentScenario& s, const Bombardmen
   const std::size_t targets = s.targets.size();
   const std::int64_t runs = s.runs;
   const std::int64_t tasks = std::int64_t(targets) * runs;
+  check_bombardment_memory(s, c);
   std::vector<RunTally> tallies(static_cast<std::size_t>(tasks));
   std::vector<double> target_seconds(targets, 0.0);
 

@@ -131,6 +131,8 @@ class Simulation {
   void deposit_blast(const BodySpec& body, std::size_t first, std::size_t end);
   // Runs the placers and the radial remap; matches the impactor's node mass to the target's.
   void place_bodies();
+  // Refuses (sdk::InputError) a scene whose nodes cannot fit in memory, before any is placed.
+  void check_scene_memory() const;
   PluginLoader& loader_;
   std::vector<std::shared_ptr<sdk::Eos>> eos_;  // one per material (Scenario::materials)
   Scenario scenario_;

@@ -124,6 +124,10 @@ struct BombardmentResult {
 // Runs every target's runs (OpenMP over runs; run k of target t draws from random stream
 // (seed, t * 2^32 + k), so the result does not depend on the thread count). `progress` is
 // called now and then from the calling thread with (runs done, runs in all).
+// Refuses (sdk::InputError, with the estimate) a run count whose tallies cannot fit in the
+// memory available now; run_bombardment checks it first, and `ejecta mc` before it writes.
+void check_bombardment_memory(const BombardmentScenario& s, const BombardmentComponents& c);
+
 BombardmentResult run_bombardment(const BombardmentScenario& s, const BombardmentComponents& c,
                                   const std::function<void(std::int64_t, std::int64_t)>& progress = {});
 
