@@ -127,26 +127,7 @@ PluginManifest PluginLoader::read_manifest(const fs::path& library) {
   return m;
 }
 
-std::shared_ptr<const LoadedLibrary> PluginLoader::load(const fs::path& library_path) {
-  std::error_code ec;
-  const fs::path path = fs::weakly_canonical(library_path, ec);
-  for (const auto& l : loaded_)
-    if (l->path == path) return l;
-  if (!fs::exists(path)) throw sdk::InputError("plugin library '" + path.string() + "' does not exist");
-
-  auto lib = std::make_shared<boost::dll::shared_library>();
-  try {
-    // RTLD_NOW: a missing symbol fails here, naming the library, not in the middle of a run.
-    lib->load(path, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
-  } catch (const std::exception& e) {
-    throw sdk::InputError("cannot load plugin library '" + path.string() + "': " + e.what());
-  }
-  if (!lib->has(EJECTA_PLUGIN_ENTRY_SYMBOL))
-    throw sdk::InputError("'" + path.string() + "' is not an Ejecta plugin: it exports no " +
-                          EJECTA_PLUGIN_ENTRY_SYMBOL + " entry point");
-  const EjectaPluginEntryV1* entry = lib->get<const EjectaPluginEntryV1*()>(EJECTA_PLUGIN_ENTRY_SYMBOL)();
-  if (!entry) throw sdk::InputError("plugin library '" + path.string() + "' returned no entry");
-
+PluginLoader::EntryInfo PluginLoader::check_entry(const EjectaPluginEntryV1* entry, const fs::path& path) {
   // Check what the plugin was built for before touching anything else it provides: the size
   // first (an older or foreign struct may be shorter than the fields read below), then the ABI.
   auto refuse = [&](const std::string& why) {
@@ -184,13 +165,37 @@ std::shared_ptr<const LoadedLibrary> PluginLoader::load(const fs::path& library_
     throw sdk::InputError("plugin library '" + path.string() + "' was built with fingerprint '" +
                           theirs + "', but this ejecta was built with '" + ours +
                           "': rebuild the plugin against this ejecta's SDK with the same compiler");
+  return {name, version, sdk_version, theirs};
+}
+
+std::shared_ptr<const LoadedLibrary> PluginLoader::load(const fs::path& library_path) {
+  std::error_code ec;
+  const fs::path path = fs::weakly_canonical(library_path, ec);
+  for (const auto& l : loaded_)
+    if (l->path == path) return l;
+  if (!fs::exists(path)) throw sdk::InputError("plugin library '" + path.string() + "' does not exist");
+
+  auto lib = std::make_shared<boost::dll::shared_library>();
+  try {
+    // RTLD_NOW: a missing symbol fails here, naming the library, not in the middle of a run.
+    lib->load(path, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
+  } catch (const std::exception& e) {
+    throw sdk::InputError("cannot load plugin library '" + path.string() + "': " + e.what());
+  }
+  if (!lib->has(EJECTA_PLUGIN_ENTRY_SYMBOL))
+    throw sdk::InputError("'" + path.string() + "' is not an Ejecta plugin: it exports no " +
+                          EJECTA_PLUGIN_ENTRY_SYMBOL + " entry point");
+  const EjectaPluginEntryV1* entry = lib->get<const EjectaPluginEntryV1*()>(EJECTA_PLUGIN_ENTRY_SYMBOL)();
+  if (!entry) throw sdk::InputError("plugin library '" + path.string() + "' returned no entry");
+
+  const EntryInfo info = check_entry(entry, path);
 
   auto loaded = std::make_shared<LoadedLibrary>();
   loaded->path = path;
-  loaded->plugin_name = name;
-  loaded->plugin_version = version;
-  loaded->sdk_version = sdk_version;
-  loaded->fingerprint = theirs;
+  loaded->plugin_name = info.name;
+  loaded->plugin_version = info.version;
+  loaded->sdk_version = info.sdk_version;
+  loaded->fingerprint = info.fingerprint;
   loaded->abi_major = entry->abi_major;
   loaded->abi_minor = entry->abi_minor;
   loaded->handle = lib;

@@ -10,6 +10,8 @@
 
 #include "ejecta/core/registry.hpp"
 
+struct EjectaPluginEntryV1;  // ejecta/sdk/plugin.hpp
+
 namespace ejecta::core {
 
 struct ManifestComponent {
@@ -63,6 +65,16 @@ class PluginLoader {
 
   const std::vector<std::shared_ptr<const LoadedLibrary>>& loaded() const { return loaded_; }
   Registry& registry() { return registry_; }
+
+  // What a library's entry says, once every field has been checked (check_entry).
+  struct EntryInfo {
+    std::string name, version, sdk_version, fingerprint;
+  };
+  // Checks a library's entry before anything of it is called: its size first (the ABI fields
+  // must be inside it), the ABI, every string (non-null, NUL-terminated within 4096 bytes, the
+  // name non-empty), the register function, the fingerprint. Throws sdk::InputError naming
+  // `library` for each refusal. Exposed for the fuzzer (tests/fuzz/fuzz_plugin_entry.cpp).
+  static EntryInfo check_entry(const EjectaPluginEntryV1* entry, const std::filesystem::path& library);
 
   // Writes <library>.manifest.json after loading the library into a scratch registry.
   static void write_manifest(const std::filesystem::path& library);
