@@ -61,6 +61,15 @@ int wait_exit(pid_t pid) {
   return status;
 }
 
+// The run's last snapshot (the names sort by index).
+fs::path last(const fs::path& dir) {
+  std::vector<fs::path> s;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().starts_with("snapshot_") && e.path().extension() == ".h5") s.push_back(e.path());
+  std::sort(s.begin(), s.end());
+  return s.back();
+}
+
 std::vector<fs::path> checkpoints(const fs::path& dir) {
   std::vector<fs::path> out;
   for (const auto& e : fs::directory_iterator(dir))
@@ -158,13 +167,6 @@ TEST(RunFolder, SigtermEndsTheRunAtAStepWithACheckpointThatContinuesIt) {
   auto straight = long_run(whole);
   straight.insert(straight.end(), {"--set", until});
   ASSERT_EQ(run_cli(straight).exit_code, 0);
-  const auto last = [](const fs::path& d) {
-    std::vector<fs::path> s;
-    for (const auto& e : fs::directory_iterator(d))
-      if (e.path().filename().string().starts_with("snapshot_") && e.path().extension() == ".h5") s.push_back(e.path());
-    std::sort(s.begin(), s.end());
-    return s.back();
-  };
   EXPECT_EQ(last(dir).filename(), last(whole).filename());
   EXPECT_TRUE(particle_datasets(last(dir)) == particle_datasets(last(whole)))
       << "the continued run's last snapshot differs from the uninterrupted run's";
@@ -249,13 +251,6 @@ TEST(RunFolder, ASweepResumedContinuesItsInterruptedRunAndReadsItsFinishedOnes) 
        whole.string(), "--set", "bodies.sphere.nodes_across=8", "--set", "timestep.dt_max=0.01 s", "--set",
        "run.max_steps=10000", "--set", "analysis.bound-mass.at=end"});  // the sweep adds the pass it tabulates
   ASSERT_EQ(straight.exit_code, 0) << show(straight);
-  const auto last = [](const fs::path& d) {
-    std::vector<fs::path> s;
-    for (const auto& e : fs::directory_iterator(d))
-      if (e.path().filename().string().starts_with("snapshot_") && e.path().extension() == ".h5") s.push_back(e.path());
-    std::sort(s.begin(), s.end());
-    return s.back();
-  };
   EXPECT_EQ(last(out / "run_00").filename(), last(whole).filename());
   EXPECT_TRUE(particle_datasets(last(out / "run_00")) == particle_datasets(last(whole)))
       << "the continued run's last snapshot differs from the uninterrupted run's";

@@ -306,6 +306,24 @@ struct Rotation {
   }
 };
 
+// H integrated alone (h_evolution: integrate) with Heun's method from H0 through `steps` steps of
+// dt, the particles placed by place(t) (positions and velocities at time t) before each rate.
+template <class Place>
+std::vector<Mat> integrate_tensors(AsphHydro& asph, sdk::ParticleStore& s, const Mat& H0, int steps, double dt,
+                                   Place place) {
+  std::vector<Mat> H(s.size(), H0), k1(s.size());
+  for (int k = 0; k < steps; ++k) {
+    place(dt * k);
+    for (std::size_t i = 0; i < s.size(); ++i) set_tensor(s, i, H[i]);
+    asph.compute(s, {});
+    for (std::size_t i = 0; i < s.size(); ++i) k1[i] = rate(s, i), set_tensor(s, i, H[i] + dt * k1[i]);
+    place(dt * (k + 1));
+    asph.compute(s, {});
+    for (std::size_t i = 0; i < s.size(); ++i) H[i] += 0.5 * dt * (k1[i] + rate(s, i));
+  }
+  return H;
+}
+
 TEST(AsphHydro, SolidBodyRotationGrowsNoAnisotropy) {
   Rotation rot;
   AsphOptions ao;
@@ -347,16 +365,8 @@ TEST(AsphHydro, AnisotropicTensorTurnsWithASolidBodyRotation) {
   for (std::size_t i = 0; i < s.size(); ++i) set_tensor(s, i, H0);
   const int steps = 60;
   const double dt = 0.5 * sdk::constants::pi / rot.omega / steps;
-  std::vector<Mat> H(s.size(), H0), k1(s.size());
-  for (int k = 0; k < steps; ++k) {
-    rot.place(s, rot.omega * dt * k);
-    for (std::size_t i = 0; i < s.size(); ++i) set_tensor(s, i, H[i]);
-    asph.compute(s, {});
-    for (std::size_t i = 0; i < s.size(); ++i) k1[i] = rate(s, i), set_tensor(s, i, H[i] + dt * k1[i]);
-    rot.place(s, rot.omega * dt * (k + 1));
-    asph.compute(s, {});
-    for (std::size_t i = 0; i < s.size(); ++i) H[i] += 0.5 * dt * (k1[i] + rate(s, i));
-  }
+  const std::vector<Mat> H =
+      integrate_tensors(asph, s, H0, steps, dt, [&](double t) { rot.place(s, rot.omega * t); });
   const Mat expect = Eigen::Vector3d(1 / 1.2, 1 / 2.0, 1 / 1.2).asDiagonal();
   double worst = 0;
   for (std::size_t i : rot.interior) worst = std::max(worst, (H[i] - expect).norm() / expect.norm());
@@ -368,8 +378,8 @@ TEST(AsphHydro, IntegratedTensorFollowsAShearingFlow) {
   // h_evolution: integrate; the 14^3 lattice in a simple shear v_x = gamma (y - c_y), its
   // positions moved exactly (x = x0 + gamma t (y0 - c_y)), from an isotropic H0 = I / 1.2 to
   // gamma t = 0.6 (Heun). The kernel's metric must be the flow's: H^2 = F^-T H0^2 F^-1 with
-  // F = I + gamma t e_x e_y^T, an ellipsoid of aspect 1.81 with its long axis 37 degrees from x, from the SPH
-  // estimate of the velocity gradient alone.
+  // F = I + gamma t e_x e_y^T, an ellipsoid of aspect 1.81 with its long axis 37 degrees from
+  // x, from the SPH estimate of the velocity gradient alone.
   Rotation lattice;  // its positions, interior and centre; the motion is a shear here
   const double gamma = 1.0, end = 0.6;
   AsphOptions ao;
@@ -393,17 +403,7 @@ TEST(AsphHydro, IntegratedTensorFollowsAShearingFlow) {
     }
   };
   const int steps = 40;
-  const double dt = end / gamma / steps;
-  std::vector<Mat> H(s.size(), H0), k1(s.size());
-  for (int k = 0; k < steps; ++k) {
-    place(dt * k);
-    for (std::size_t i = 0; i < s.size(); ++i) set_tensor(s, i, H[i]);
-    asph.compute(s, {});
-    for (std::size_t i = 0; i < s.size(); ++i) k1[i] = rate(s, i), set_tensor(s, i, H[i] + dt * k1[i]);
-    place(dt * (k + 1));
-    asph.compute(s, {});
-    for (std::size_t i = 0; i < s.size(); ++i) H[i] += 0.5 * dt * (k1[i] + rate(s, i));
-  }
+  const std::vector<Mat> H = integrate_tensors(asph, s, H0, steps, end / gamma / steps, place);
   Mat F = Mat::Identity();
   F(0, 1) = gamma * end;
   const Mat G = F.inverse().transpose() * H0 * H0 * F.inverse();
