@@ -1,5 +1,6 @@
 // Atomic writes: a file appears complete under its final name or not at all.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -129,4 +130,43 @@ TEST(IoAtomicFile, RemovesOnlyTheTemporariesOfProcessesThatAreGone) {
                                                     "snapshot_0001.h5", "sub"}));
   EXPECT_TRUE(fs::exists(dir / "sub" / dead));
   EXPECT_TRUE(ejecta::io::remove_stale_temporaries(dir / "missing").empty());
+}
+
+TEST(IoAtomicFile, WritesThroughASymbolicLinkAndKeepsIt) {
+  // Issue 22, item 6: a link (also a dangling one, and a chain) is written through: its target
+  // is replaced atomically and the link stays.
+  const fs::path dir = scratch_dir();
+  fs::create_directories(dir / "real");
+  fs::create_symlink(dir / "real" / "target.md", dir / "link.md");       // dangling
+  fs::create_symlink("link.md", dir / "link-to-link.md");                 // relative, a chain
+  ejecta::io::write_text_atomic(dir / "link-to-link.md", "first");
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir / "link.md")));
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir / "link-to-link.md")));
+  EXPECT_EQ(read_text(dir / "real" / "target.md"), "first");
+  ejecta::io::write_text_atomic(dir / "link.md", "second");
+  EXPECT_EQ(read_text(dir / "real" / "target.md"), "second");
+  EXPECT_EQ(entries(dir / "real"), std::vector<std::string>{"target.md"});
+}
+
+TEST(IoAtomicFile, RefusesADeviceAFifoOrAFolderAndLeavesItAsItWas) {
+  // `ejecta docs --output /dev/full` used to replace the device node by a regular file.
+  const fs::path dir = scratch_dir();
+  const fs::path fifo = dir / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  fs::create_directories(dir / "folder");
+  fs::create_symlink("/dev/null", dir / "to-null");
+  for (const auto& [target, what] : std::vector<std::pair<fs::path, std::string>>{
+           {"/dev/full", "it is a device"}, {fifo, "it is a FIFO"}, {dir / "folder", "it is a folder"},
+           {dir / "to-null", "(a link to '/dev/null'): it is a device"}}) {
+    try {
+      ejecta::io::write_text_atomic(target, "x");
+      ADD_FAILURE() << target << " was written";
+    } catch (const ejecta::sdk::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(what + ", not a regular file; give the path of a file"), std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_TRUE(fs::is_character_file("/dev/full"));
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir / "to-null")));
 }

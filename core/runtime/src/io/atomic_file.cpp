@@ -32,11 +32,39 @@ void remove_quietly(const fs::path& p) {
   fs::remove(p, ec);
 }
 
+// Where a write to `path` lands: `path` itself, or, for a symbolic link, the file it names
+// (written through deliberately: the link stays, its target is replaced atomically, as an editor
+// saving through a link does). Refuses a target that is not a regular file: a device such as
+// /dev/full or /dev/null, a FIFO, a socket or a folder would be replaced by a regular file.
+fs::path write_target(const fs::path& path) {
+  std::error_code ec;
+  fs::path target = path;
+  // Follow the chain of links by hand: a link whose target does not exist yet (a dangling one)
+  // is written through too, creating its target.
+  for (int hops = 0; fs::is_symlink(fs::symlink_status(target, ec)); ++hops) {
+    const fs::path next = fs::read_symlink(target, ec);
+    if (ec || hops == 40)
+      throw sdk::InputError("cannot write '" + path.string() + "': it is a symbolic link that cannot be followed (" +
+                            (ec ? ec.message() : std::string("too many levels of links")) + ")");
+    target = next.is_absolute() ? next : target.parent_path() / next;
+  }
+  const fs::file_status st = fs::status(target, ec);
+  if (fs::exists(st) && !fs::is_regular_file(st)) {
+    const char* what = fs::is_directory(st) ? "a folder" : fs::is_character_file(st) || fs::is_block_file(st) ? "a device"
+                       : fs::is_fifo(st) ? "a FIFO" : fs::is_socket(st) ? "a socket" : "not a regular file";
+    throw sdk::InputError("cannot write '" + path.string() + "'" +
+                          (target != path ? " (a link to '" + target.string() + "')" : std::string()) + ": it is " +
+                          what + ", not a regular file; give the path of a file");
+  }
+  return target;
+}
+
 }  // namespace
 
-void write_atomic(const fs::path& path, const std::function<void(const fs::path& tmp)>& write) {
-  if (path.filename().empty())
-    throw sdk::RuntimeError("cannot write '" + path.string() + "': not a file name");
+void write_atomic(const fs::path& requested, const std::function<void(const fs::path& tmp)>& write) {
+  if (requested.filename().empty())
+    throw sdk::RuntimeError("cannot write '" + requested.string() + "': not a file name");
+  const fs::path path = write_target(requested);
   const fs::path tmp = temporary_path(path);
   try {
     write(tmp);

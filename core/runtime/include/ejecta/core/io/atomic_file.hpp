@@ -10,6 +10,8 @@ namespace ejecta::io {
 
 // Calls write(tmp) for a temporary path beside `path`, then renames tmp to path. If write
 // throws, the temporary file is removed, `path` is untouched and the exception propagates.
+// A symbolic link is written through (its target replaced, the link kept); a target that is not
+// a regular file (a device, a FIFO, a folder) is refused with sdk::InputError, untouched.
 void write_atomic(const std::filesystem::path& path,
                   const std::function<void(const std::filesystem::path& tmp)>& write);
 
