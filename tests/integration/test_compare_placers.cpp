@@ -11,6 +11,9 @@
 // at this size): 1-2 s for all four placers; the whole file takes about 4 s.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -279,3 +282,36 @@ TEST(ComparePlacers, UserScenarioPlacementsOnly) {
 }
 
 }  // namespace
+
+TEST(ComparePlacers, ASignalEndsTheRunningPlacerAtAStepAndTabulatesWhatFinished) {
+  // Issue 22, item 3: SIGTERM during the first placer's run: that run ends at a step with a
+  // checkpoint (its placement still measured, its settling not), the others do not start, the
+  // tables are written, and the exit is 128 + 15.
+  const fs::path dir = scratch_dir();
+  const fs::path scenario = dir / "ball.yaml", out = dir / "out";
+  write_file(scenario, kIceSphere);
+  const pid_t pid =
+      ejecta::test::spawn_cli({"compare-placers", scenario.string(), "--out", out.string(), "--placers", "grid,hcp",
+                               "--threads", "1", "--no-plot", "--gravity-times", "50", "--set", "timestep.dt_max=0.5 s"});
+  ASSERT_GT(pid, 0);
+  const auto running = [&] {
+    std::error_code ec;
+    return fs::exists(out / "grid" / "manifest.json", ec) &&
+           read_text(out / "grid" / "manifest.json").find("\"status\": \"running\"") != std::string::npos;
+  };
+  for (int k = 0; k < 6000 && !running() && ::waitpid(pid, nullptr, WNOHANG) == 0; ++k) ::usleep(10000);
+  ASSERT_TRUE(running()) << "the first placer's run did not get going";
+  ::kill(pid, SIGTERM);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  const json j = json::parse(read_text(out / "placers.json"));
+  const json* grid = row(j, "grid");
+  const json* hcp = row(j, "hcp");
+  ASSERT_TRUE(grid && hcp) << j.dump(1);
+  EXPECT_NE(grid->at("status").get<std::string>().find("interrupted by SIGTERM"), std::string::npos) << grid->dump();
+  EXPECT_EQ(hcp->at("status"), "not run: interrupted by SIGTERM");
+  EXPECT_NE(read_text(out / "grid" / "manifest.json").find("\"status\": \"interrupted\""), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "placers.md"));
+}

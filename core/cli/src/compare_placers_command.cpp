@@ -51,6 +51,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "ejecta/core/interrupt.hpp"
 #include "ejecta/core/limits.hpp"
 #include "table_text.hpp"
 #include "ejecta/core/io/atomic_file.hpp"
@@ -198,6 +199,7 @@ struct Row {
   core::PlacementQuality quality;
   core::SettlingMetrics settle;
   bool settled_measured = false;
+  bool interrupted = false;  // a signal ended its run: the placement is measured, the settling not
   std::int64_t steps = 0;
   double t_end = 0.0;  // time of the last snapshot [s]
   double wall_seconds = 0.0;
@@ -572,10 +574,19 @@ Subcommand add_compare_placers_command(CLI::App& app) {
 
             std::vector<Row> rows;
             bool any_failed = false;
+            // SIGINT, SIGTERM, SIGHUP: the running placer's run ends at a step with a checkpoint
+            // (interrupt.hpp), no other starts, and the tables hold what finished.
+            core::install_stop_handlers();
             for (std::size_t k = 0; k < placers.size(); ++k) {
               Row row;
               row.placer = placers[k];
               row.run_dir = out_dir / placers[k];
+              if (const int sig = core::stop_signal(); sig != 0) {
+                row.status = "not run: interrupted by " + core::signal_name(sig);
+                sims[k].reset();
+                rows.push_back(std::move(row));
+                continue;
+              }
               core::Simulation& sim = *sims[k];
               const auto start = std::chrono::steady_clock::now();
               fs::create_directories(row.run_dir);
@@ -590,9 +601,18 @@ Subcommand add_compare_placers_command(CLI::App& app) {
                   const core::RunResult r = scheduler.run();
                   row.steps = r.last.step;
                   char line[200];
-                  std::snprintf(line, sizeof line, "placer %s: finished at step %lld, t = %.6g s (%s)",
-                                placers[k].c_str(), static_cast<long long>(r.last.step), r.last.time, r.reason.c_str());
+                  std::snprintf(line, sizeof line, "placer %s: %s at step %lld, t = %.6g s (%s)", placers[k].c_str(),
+                                r.signal ? "interrupted" : "finished", static_cast<long long>(r.last.step), r.last.time,
+                                r.reason.c_str());
                   sdk::log::info(line);
+                  if (r.signal) {
+                    row.status = r.reason + " at step " + std::to_string(r.last.step) +
+                                 " (its checkpoint continues it; the settling is not measured)";
+                    row.interrupted = true;
+                  }
+                } catch (const core::RunInterrupted& e) {
+                  row.status = std::string(e.what()) + " (the settling is not measured)";
+                  row.interrupted = true;
                 } catch (const sdk::RuntimeError& e) {
                   sdk::log::error("placer " + placers[k] + ": run failed: " + e.what());
                   sinks.manifest->record_failure(e.what());
@@ -632,7 +652,7 @@ Subcommand add_compare_placers_command(CLI::App& app) {
                 nodes.expected_density = expected;
                 row.quality = core::measure_placement(nodes, kernel);
                 row.measured = true;
-                if (files.size() > 1 && a.gravity_times > 0) {
+                if (files.size() > 1 && a.gravity_times > 0 && !row.interrupted) {
                   const verification::Snapshot last = verification::read_snapshot(files.back());
                   const BodyNodes b1 = select_body(last, 0);
                   row.settle = core::settling(state_of(b0), state_of(b1), spec.radius);
@@ -709,6 +729,11 @@ Subcommand add_compare_placers_command(CLI::App& app) {
               }
             }
             std::cout << "\n";
+            if (const int sig = core::stop_signal(); sig != 0) {
+              sdk::log::warn("compare-placers interrupted by " + core::signal_name(sig) +
+                             ": the tables hold the placers that finished");
+              return 128 + sig;
+            }
             return any_failed ? kRuntimeFailure : kOk;
           }};
 }
