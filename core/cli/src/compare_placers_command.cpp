@@ -397,7 +397,8 @@ std::string markdown(const Context& c, const std::vector<Row>& rows) {
     md << "|";
     for (auto i : keep) {
       std::string v = cols[i].cell(r);
-      if (i == 0 && r.status != "ok") v += " (failed)";
+      if (i == 0 && r.status != "ok")
+        v += r.interrupted ? " (interrupted)" : r.status.rfind("not run", 0) == 0 ? " (not run)" : " (failed)";
       md << " " << v << " |";
     }
     md << "\n";
