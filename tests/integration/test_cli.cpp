@@ -501,3 +501,22 @@ TEST(CliPlugins, AMalformedLibraryOnThePathIsListedAsRefusedAndNothingCrashes) {
   EXPECT_NE(docs.err.find("libejecta-test-malformed.so' has no register function in its entry"), std::string::npos)
       << docs.err;
 }
+
+TEST(CliRanges, OptionRangesSayWhatTheyMeanAndCountsPastTheTypeAreRefused) {
+  // Issue 22: CLI11's PositiveNumber printed its range up to DBL_MAX in 300 digits, and a seed
+  // past 64 bits was clamped to 9223372036854775807 and run.
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+      {{"compare-placers", "scenarios/quickstart.yaml", "--gravity-times", "-1"},
+       "--gravity-times: must be a finite number >= 0, got -1"},
+      {{"mc", "scenarios/lhb-saturn.yaml", "--runs", "0"}, "--runs: must be at least 1, got 0"},
+      {{"mc", "scenarios/lhb-saturn.yaml", "--seed", "99999999999999999999999"},
+       "--seed: '99999999999999999999999' is past the largest whole number, 9223372036854775807"},
+      {{"sweep", "scenarios/quickstart.yaml", "--vary", "impact.speed=1km/s", "--jobs", "1.5"},
+       "--jobs: '1.5' is not a whole number"}};
+  for (const auto& [args, expected] : cases) {
+    const auto r = ejecta::test::run_cli_in_source(args);
+    EXPECT_EQ(r.exit_code, 2) << args[0] << "\n" << show(r);
+    EXPECT_NE(r.err.find(expected), std::string::npos) << args[0] << "\n" << r.err;
+    EXPECT_EQ(r.err.find("179769313486"), std::string::npos) << r.err;
+  }
+}

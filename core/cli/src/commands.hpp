@@ -3,6 +3,9 @@
 // to the app here; main.cpp runs the one that was chosen.
 #include <CLI/CLI.hpp>
 
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -15,6 +18,34 @@ struct Subcommand {
   CLI::App* app = nullptr;
   std::function<int()> run;  // returns the exit code (0 ok, 1 runtime failure, 2 bad input)
 };
+
+// Range checks that say what they mean (CLI11's PositiveNumber prints the range up to
+// DBL_MAX in 300 digits): a whole number from `lo` to INT64_MAX, parsed exactly (a count or a
+// seed past the type is refused, not clamped), and a finite real >= 0.
+inline CLI::Validator whole_number_from(long long lo) {
+  return CLI::Validator(
+      [lo](std::string& text) -> std::string {
+        long long v = 0;
+        const char* end = text.data() + text.size();
+        const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+        if (ec == std::errc::result_out_of_range) return "'" + text + "' is past the largest whole number, 9223372036854775807";
+        if (ec != std::errc() || ptr != end) return "'" + text + "' is not a whole number";
+        if (v < lo) return "must be at least " + std::to_string(lo) + ", got " + text;
+        return {};
+      },
+      "INT>=" + std::to_string(lo));
+}
+inline CLI::Validator non_negative_real() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0') return "'" + text + "' is not a number";
+        if (!(v >= 0) || !std::isfinite(v)) return "must be a finite number >= 0, got " + text;
+        return {};
+      },
+      "REAL>=0");
+}
 
 // A YAML double-quoted scalar, so that paths with ':' or '#' stay strings in a --set override.
 inline std::string yaml_quoted(const std::string& s) {

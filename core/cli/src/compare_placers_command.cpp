@@ -433,7 +433,7 @@ Subcommand add_compare_placers_command(CLI::App& app) {
       ->allow_extra_args(false);
   cmd->add_option("--gravity-times", args->gravity_times,
                   "Run each placement for T t_grav = (G rho)^-1/2 of the body; 0: initial metrics only (default 2)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_real());
   cmd->add_option("--threads", args->threads, "OpenMP threads (run.threads); 0: all cores")->check(CLI::Range(0, core::kMaxThreads));
   cmd->add_option("--set", args->sets, "Override a scenario key: --set bodies.target.nodes_across=60 (repeatable)")
       ->allow_extra_args(false);

@@ -121,8 +121,8 @@ Subcommand add_mc_command(CLI::App& app) {
   cmd->add_option("scenario", args->scenario, "Bombardment scenario YAML (scenarios/lhb-saturn.yaml)")->required();
   cmd->add_option("--set", args->sets, "Override a scenario key: --set outcome.mu_bar=0.36 (repeatable)");
   cmd->add_option("--out", args->out, "Output folder (output.directory)");
-  cmd->add_option("--runs", args->runs, "Monte Carlo runs per target (bombardment.runs)")->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", args->seed, "Random seed (bombardment.seed)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--runs", args->runs, "Monte Carlo runs per target (bombardment.runs)")->check(whole_number_from(1));
+  cmd->add_option("--seed", args->seed, "Random seed (bombardment.seed)")->check(whole_number_from(0));
   cmd->add_option("--threads", args->threads, "OpenMP threads (bombardment.threads); 0: all cores")
       ->check(CLI::Range(0, core::kMaxThreads));
   cmd->add_flag("--no-plots", args->no_plots, "No PNG figures (output.plots: false)");

@@ -704,7 +704,7 @@ Subcommand add_sweep_command(CLI::App& app) {
       ->allow_extra_args(false);
   cmd->add_option("--threads", args->threads, "OpenMP threads per run; 0: all cores (default: cores / jobs)")
       ->check(CLI::Range(0, core::kMaxThreads));
-  cmd->add_option("--jobs", args->jobs, "Runs at the same time (default 1)")->check(CLI::PositiveNumber);
+  cmd->add_option("--jobs", args->jobs, "Runs at the same time (default 1)")->check(whole_number_from(1));
   cmd->add_flag("--no-plot", args->no_plot, "Do not draw sweep.png and pareto.png");
   cmd->add_flag("--quiet", args->quiet, "No progress bar or lines");
   cmd->add_flag("--json", args->json, "Print sweep.json at the end");
