@@ -594,7 +594,7 @@ Subcommand add_compare_placers_command(CLI::App& app) {
               io::write_text_atomic(row.run_dir / "resolved.yaml", resolved[k]);
               sdk::log::info("compare-placers: placer " + placers[k] + " -> " + row.run_dir.string());
               {
-                io::RunContext rc{ctx.command_line, display[k], used_threads, false};
+                io::RunContext rc{ctx.command_line, display[k], used_threads, false, {}, {}};
                 io::Sinks sinks = io::attach_sinks(sim, rc);
                 core::Scheduler scheduler(sim);
                 scheduler.set_run_context(rc);  // settling runs (bodies.NAME.relax) write their output alike

@@ -104,7 +104,7 @@ int run_command(const ScenarioArgs& a, bool quiet, const std::string& command_li
   sdk::log::info("ejecta " EJECTA_VERSION_STRING ": " + a.scenario + " -> " + out.string() + " (" +
                  std::to_string(used_threads) + (used_threads == 1 ? " thread)" : " threads)"));
 
-  io::RunContext ctx{command_line, a.scenario, used_threads, !quiet && !a.json};
+  io::RunContext ctx{command_line, a.scenario, used_threads, !quiet && !a.json, {}, {}};
   if (restart) {
     ctx.restart_from = restart->string();
     for (const auto& c : restart_changes) {
