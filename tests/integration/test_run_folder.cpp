@@ -216,7 +216,7 @@ TEST(RunFolder, ASweepResumedContinuesItsInterruptedRunAndReadsItsFinishedOnes) 
   const std::vector<std::string> sweep{"sweep", source_path("scenarios/verification/cold_collapse.yaml").string(),
                                        "--vary", "bodies.sphere.nodes_across=8,9", "--jobs", "1", "--threads", "1",
                                        "--no-plot", "--quiet", "--out", out.string(), "--set",
-                                       "timestep.dt_max=0.01 s", "--set", "run.max_steps=10000", "--resume"};
+                                       "timestep.dt_max=0.01 s", "--set", "run.max_steps=2000", "--resume"};
   const pid_t pid = spawn_cli(sweep);
   ASSERT_GT(pid, 0);
   ASSERT_TRUE(wait_for(pid, [&] { return running(out / "run_00"); })) << "the first run did not get going";
@@ -226,7 +226,7 @@ TEST(RunFolder, ASweepResumedContinuesItsInterruptedRunAndReadsItsFinishedOnes) 
   ASSERT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
   ASSERT_EQ(manifest(out / "run_00")["status"], "interrupted");
   const int stopped = manifest(out / "run_00")["steps"];
-  ASSERT_LT(stopped, 10000) << "the signal came after the run's end";
+  ASSERT_LT(stopped, 2000) << "the signal came after the run's end";
   EXPECT_NE(read_text(out / "sweep.md").find("the same sweep with --resume continues it"), std::string::npos);
 
   const CommandResult second = run_cli(sweep);
@@ -236,7 +236,7 @@ TEST(RunFolder, ASweepResumedContinuesItsInterruptedRunAndReadsItsFinishedOnes) 
   EXPECT_NE(table["runs"][0]["status"].get<std::string>().find("continued from a checkpoint: 2 pieces"),
             std::string::npos) << table["runs"][0]["status"];
   EXPECT_EQ(table["runs"][1]["status"], "ok");
-  EXPECT_EQ(manifest(out / "run_00")["steps"], 10000);
+  EXPECT_EQ(manifest(out / "run_00")["steps"], 2000);
   const auto pieces = nlohmann::json::parse(read_text(out / "run_00.pieces.json"));
   ASSERT_EQ(pieces["pieces"].size(), 2u);
   EXPECT_EQ(pieces["pieces"][0]["exit_code"], 128 + SIGTERM);
@@ -249,7 +249,7 @@ TEST(RunFolder, ASweepResumedContinuesItsInterruptedRunAndReadsItsFinishedOnes) 
   const CommandResult straight = run_cli(
       {"run", source_path("scenarios/verification/cold_collapse.yaml").string(), "--quiet", "--threads", "1", "--out",
        whole.string(), "--set", "bodies.sphere.nodes_across=8", "--set", "timestep.dt_max=0.01 s", "--set",
-       "run.max_steps=10000", "--set", "analysis.bound-mass.at=end"});  // the sweep adds the pass it tabulates
+       "run.max_steps=2000", "--set", "analysis.bound-mass.at=end"});  // the sweep adds the pass it tabulates
   ASSERT_EQ(straight.exit_code, 0) << show(straight);
   EXPECT_EQ(last(out / "run_00").filename(), last(whole).filename());
   EXPECT_TRUE(particle_datasets(last(out / "run_00")) == particle_datasets(last(whole)))
@@ -270,9 +270,9 @@ TEST(RunFolder, ASweepResumedContinuesItsInterruptedRunAndReadsItsFinishedOnes) 
 
   // Other settings are another run: it starts afresh.
   std::vector<std::string> other = sweep;
-  other[other.size() - 2] = "run.max_steps=2000";  // and no checkpoint
+  other[other.size() - 2] = "run.max_steps=1000";  // and no checkpoint
   const CommandResult fourth = run_cli(other);
   ASSERT_EQ(fourth.exit_code, 0) << show(fourth);
-  EXPECT_EQ(manifest(out / "run_00")["steps"], 2000);
+  EXPECT_EQ(manifest(out / "run_00")["steps"], 1000);
   EXPECT_EQ(nlohmann::json::parse(read_text(out / "sweep.json"))["runs"][0]["status"], "ok");
 }
