@@ -306,6 +306,21 @@ struct Rotation {
   }
 };
 
+// h_evolution: integrate, no start iterations, h_max 4 spacings: H moves by dH/dt alone.
+AsphOptions integrate_only() {
+  AsphOptions ao;
+  ao.ideal = false;
+  ao.start_iterations = 0;
+  ao.h_max = 4.0;
+  return ao;
+}
+
+sdk::SceneInfo spacing_one() {
+  sdk::SceneInfo scene;
+  scene.spacing = 1.0;
+  return scene;
+}
+
 // H integrated alone (h_evolution: integrate) with Heun's method from H0 through `steps` steps of
 // dt, the particles placed by place(t) (positions and velocities at time t) before each rate.
 template <class Place>
@@ -352,17 +367,10 @@ TEST(AsphHydro, AnisotropicTensorTurnsWithASolidBodyRotation) {
   // h_evolution: integrate; H0 with its long axis along x, integrated (Heun) through a quarter
   // turn: the long axis must end along y, H = R H0 R^T.
   Rotation rot;
-  AsphOptions ao;
-  ao.ideal = false;
-  ao.start_iterations = 0;
-  ao.h_max = 4.0;
-  AsphHydro asph(ao);
+  AsphHydro asph(integrate_only());
   sdk::ParticleStore s;
-  sdk::SceneInfo scene;
-  scene.spacing = 1.0;
-  build(s, asph, rot.st, scene);
+  build(s, asph, rot.st, spacing_one());
   const Mat H0 = Eigen::Vector3d(1 / 2.0, 1 / 1.2, 1 / 1.2).asDiagonal();
-  for (std::size_t i = 0; i < s.size(); ++i) set_tensor(s, i, H0);
   const int steps = 60;
   const double dt = 0.5 * sdk::constants::pi / rot.omega / steps;
   const std::vector<Mat> H =
@@ -382,15 +390,9 @@ TEST(AsphHydro, IntegratedTensorFollowsAShearingFlow) {
   // x, from the SPH estimate of the velocity gradient alone.
   Rotation lattice;  // its positions, interior and centre; the motion is a shear here
   const double gamma = 1.0, end = 0.6;
-  AsphOptions ao;
-  ao.ideal = false;
-  ao.start_iterations = 0;
-  ao.h_max = 4.0;
-  AsphHydro asph(ao);
+  AsphHydro asph(integrate_only());
   sdk::ParticleStore s;
-  sdk::SceneInfo scene;
-  scene.spacing = 1.0;
-  build(s, asph, lattice.st, scene);
+  build(s, asph, lattice.st, spacing_one());
   const Mat H0 = Mat::Identity() / 1.2;
   auto place = [&](double t) {
     auto x = s.vec3(field::position.name);
